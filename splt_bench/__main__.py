@@ -1,0 +1,3 @@
+from splt_bench.cli import app
+
+app()

@@ -1,0 +1,192 @@
+"""The ``splt-bench`` command line. Each command parses its options and calls a library function."""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from splt_bench.errors import SpltBenchError
+
+app = typer.Typer(help="splt-bench: offline RL benchmarks for stochastic driving.",
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+bench_app = typer.Typer(help="Throughput benchmarks (figures and ratios).", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
+# Piped output gets wide lines rather than wrapped tables.
+out = Console(width=None if sys.stdout.isatty() else 160, soft_wrap=True)
+err = Console(stderr=True, soft_wrap=True)
+
+
+def _errors(fn):
+    """One-line message and exit code 2 for splt-bench errors; 130 on Ctrl-C."""
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except SpltBenchError as e:
+            err.print(f"[red]error:[/red] {e}", highlight=False, soft_wrap=True)
+            raise typer.Exit(2) from None
+        except KeyboardInterrupt:
+            err.print("interrupted: finished work is kept; re-run the same command to resume")
+            raise typer.Exit(130) from None
+    return wrapper
+
+
+@app.command()
+@_errors
+def tasks() -> None:
+    """List the registered tasks."""
+    from splt_bench.tasks import list_tasks
+
+    table = Table("task id", "version", "gymnasium id", "obs", "action", "eval seeds", "tags")
+    for spec in list_tasks():
+        table.add_row(spec.id, str(spec.version), spec.gym_id, str(spec.obs_dim),
+                      str(spec.action_dim), str(spec.eval_seeds), ", ".join(spec.tags))
+    out.print(table)
+
+
+@app.command()
+@_errors
+def generate(
+    task: Annotated[str, typer.Argument(help="task id, e.g. brake-or-go-v1")],
+    out_dir: Annotated[Path, typer.Option("--out", help="dataset folder")],
+    steps: Annotated[int, typer.Option(help="at least this many transitions")] = 100_000,
+    seed: Annotated[int, typer.Option(help="base seed of the episode seed streams")] = 0,
+    workers: Annotated[int, typer.Option(help="processes, one shard each")] = 1,
+    episodes_per_shard: Annotated[int | None, typer.Option(help="default: the task spec's")] = None,
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+) -> None:
+    """Generate (or resume) a versioned dataset with the task's oracle recipe."""
+    from splt_bench.data.generate import generate as run
+
+    manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress)
+    _print_manifest(out_dir, manifest)
+
+
+def _print_manifest(path: Path, manifest: dict) -> None:
+    from splt_bench.io import sha256_file
+
+    totals = manifest["totals"]
+    out.print(f"{manifest['dataset_id']} in {path}: {totals['rows']} transitions, "
+              f"{totals['episodes']} episodes, {totals['shards']} shards; manifest sha256 "
+              f"{sha256_file(path / 'manifest.json')}", highlight=False)
+
+
+@app.command()
+@_errors
+def verify(
+    path: Annotated[Path, typer.Argument(help="dataset folder")],
+    against: Annotated[Path | None, typer.Option(help="a published manifest.json, e.g. "
+                                                      "datasets/<task>/<name>/manifest.json")]
+    = None,
+) -> None:
+    """Check a dataset's files against its manifest (and against a published manifest)."""
+    from splt_bench.data import load
+    from splt_bench.data.reader import compare_manifests
+    from splt_bench.io import read_json
+
+    dataset = load(path)
+    _print_manifest(path, dataset.manifest)
+    out.print("ok: every file matches the dataset's manifest")
+    if against is not None:
+        out.print(compare_manifests(dataset.manifest, read_json(against, "published manifest"),
+                                    str(against)), highlight=False)
+
+
+@app.command()
+@_errors
+def score(
+    agent: Annotated[str, typer.Option(help="autopilot[:k=v], random, constant:action=..., "
+                                            "or package.module:factory")],
+    task: Annotated[str, typer.Option(help="task id")] = "brake-or-go-v1",
+    episodes: Annotated[int | None, typer.Option(help="first N evaluation seeds (default 100)")]
+    = None,
+    eval_seeds: Annotated[str | None, typer.Option(help="slice A:B of the evaluation seeds")]
+    = None,
+    out_file: Annotated[Path | None, typer.Option("--out", help="results JSON")] = None,
+    batch_size: Annotated[int, typer.Option(help="episodes run at once")] = 256,
+    step_timeout: Annotated[float, typer.Option(help="seconds per agent step")] = 30.0,
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+) -> None:
+    """Score an agent on a task's evaluation seeds."""
+    from splt_bench.harness.score import score as run
+
+    results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
+                  progress)
+    print_summary(results)
+    if out_file is not None:
+        out.print(f"results written to {out_file}")
+
+
+def print_summary(results: dict) -> None:
+    from splt_bench.harness.leaderboard import COLUMNS
+
+    s = results["summary"]
+    table = Table(title=f"{results['agent']['label']} on {results['task']['id']} "
+                  f"({s['episodes']} episodes)")
+    table.add_column("metric")
+    table.add_column("mean", justify="right")
+    table.add_column("95% CI", justify="right")
+    for key, header, dec in COLUMNS:
+        m = s[key]
+        mean = "-" if m["mean"] is None else f"{m['mean']:.{dec}f}"
+        ci = ("pooled" if key.endswith("_per_km") else "-") if m["ci95_low"] is None else (
+            f"[{m['ci95_low']:.{dec}f}, {m['ci95_high']:.{dec}f}]")
+        table.add_row(header, mean, ci)
+    out.print(table)
+    failures = s["failures"]
+    if failures["count"]:
+        out.print(f"[yellow]{failures['count']} episode(s) failed:[/yellow]")
+        for reason, n in failures["reasons"].items():
+            out.print(f"  {n} x {reason}", highlight=False)
+    if s["clipped_actions"]:
+        out.print(f"{s['clipped_actions']} action(s) outside the action space were clipped")
+
+
+@app.command()
+@_errors
+def leaderboard(
+    results: Annotated[list[Path], typer.Argument(help="results files or folders")],
+    out_dir: Annotated[Path, typer.Option("--out", help="output folder")] = Path("leaderboard"),
+) -> None:
+    """Regenerate tables (Markdown, CSV), plots and an HTML page from results files."""
+    from splt_bench.harness.leaderboard import markdown, publish
+
+    for task, rows in publish(results, out_dir).items():
+        out.print(markdown(task, rows), highlight=False)
+    out.print(f"written to {out_dir}/tables, {out_dir}/plots and {out_dir}/index.html")
+
+
+@app.command()
+@_errors
+def demo(
+    out_dir: Annotated[Path, typer.Option("--out", help="where the demo writes")]
+    = Path("splt-bench-demo"),
+    steps: Annotated[int, typer.Option(help="toy dataset size")] = 20_000,
+) -> None:
+    """The default job: a small toy dataset, scored built-in agents, a leaderboard table."""
+    from splt_bench.demo import run
+
+    run(out_dir, steps, out)
+
+
+@bench_app.command("generate")
+@_errors
+def bench_generate(
+    steps: Annotated[int, typer.Option(help="transitions to generate")] = 100_000,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+) -> None:
+    """Dataset generation wall time against a plain per-step loop over the single env."""
+    from splt_bench.bench import bench_generate as run
+
+    figures = run(steps)
+    for key, value in figures.items():
+        out.print(f"{key:>28}: {value}", highlight=False)
+    if json_file is not None:
+        json_file.write_text(json.dumps(figures, indent=2) + "\n")

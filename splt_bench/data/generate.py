@@ -1,0 +1,273 @@
+"""``splt-bench generate``: build a task's dataset from its recipe, resumably and reproducibly.
+
+Episode ``i`` draws all its randomness from ``SeedSequence(seed, spawn_key=(i,))``. Shard ``k``
+holds episodes ``[k E, (k + 1) E)`` (E = ``episodes_per_shard``), so a shard's content depends only
+on the command, never on the worker count. Episodes are taken in order until they hold at least
+``steps`` transitions; the last shard is cut after that episode.
+
+Each finished shard is written atomically and noted in ``progress.json``; an interrupted run
+re-run with the same command verifies and keeps those shards and generates only the rest. The
+episode table, the statistics and, last, ``manifest.json`` are written at the end.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import platform
+from collections.abc import Iterator
+from dataclasses import asdict, dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from splt_bench.data import schema
+from splt_bench.errors import DatasetError
+from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
+from splt_bench.rollout import EpisodeRecord, run_episodes
+from splt_bench.seeding import episode_streams
+from splt_bench.tasks.registry import backend, get_spec, resolve
+
+GENERATOR_VERSION = "1"
+LIBRARIES = ("splt-bench", "numpy", "pyarrow", "gymnasium", "torch", "highway-env", "libsumo")
+
+
+@dataclass(frozen=True)
+class GenerateConfig:
+    task_id: str
+    steps: int
+    seed: int
+    episodes_per_shard: int
+
+    def identity(self) -> dict[str, Any]:
+        """Everything that determines the bytes (worker count and progress bars do not)."""
+        spec = get_spec(self.task_id)
+        return {**asdict(self), "task_sha256": spec.sha256, "format_version":
+                schema.FORMAT_VERSION, "generator_version": GENERATOR_VERSION,
+                "recipe": {"name": spec.dataset.name, "version": spec.dataset.version,
+                           "oracle": spec.dataset.oracle, **spec.dataset.params}}
+
+
+def library_versions() -> dict[str, str]:
+    versions = {"python": platform.python_version()}
+    for name in LIBRARIES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+def dataset_id(task_id: str) -> str:
+    recipe = get_spec(task_id).dataset
+    return f"{task_id}/{recipe.name}-v{recipe.version}"
+
+
+def episode_reset_seed(task_id: str, reset_word: int) -> int:
+    data = get_spec(task_id).data_seeds
+    return data.start + reset_word % len(data)
+
+
+def generate_shard(config: GenerateConfig, index: int) -> tuple[list[EpisodeRecord],
+                                                                list[dict[str, Any]]]:
+    """Run the episodes of shard ``index`` (all of them; the caller may cut the last shard)."""
+    spec = get_spec(config.task_id)
+    ids = range(index * config.episodes_per_shard, (index + 1) * config.episodes_per_shard)
+    streams = [episode_streams(config.seed, i) for i in ids]
+    seeds = [episode_reset_seed(spec.id, word) for word, _, _ in streams]
+    oracle = resolve(backend(spec).oracle)
+    policy, params = oracle.dataset_policy(spec, spec.dataset, [s[1] for s in streams],
+                                           [s[2] for s in streams])
+    records = run_episodes(spec, policy, seeds, record=True, batch_size=len(seeds))
+    for record in records:
+        if record.failure is not None:
+            raise DatasetError(f"{spec.id}: data episode with seed {record.seed} failed: "
+                               f"{record.failure}")
+    return records, params
+
+
+def _shard_columns(records: list[EpisodeRecord], first_id: int) -> dict[str, np.ndarray]:
+    trajs = [r.trajectory for r in records]
+    lengths = [len(t.rewards) for t in trajs]
+    cols: dict[str, np.ndarray] = {
+        "episode_id": np.repeat(np.arange(first_id, first_id + len(trajs)), lengths),
+        "step": np.concatenate([np.arange(n) for n in lengths]),
+        "observation": np.concatenate([t.observations[:-1] for t in trajs]),
+        "action": np.concatenate([t.actions for t in trajs]),
+        "reward": np.concatenate([t.rewards for t in trajs]),
+        "terminated": np.concatenate([np.arange(n) == n - 1 if t.terminated else np.zeros(n, bool)
+                                      for t, n in zip(trajs, lengths, strict=True)]),
+        "truncated": np.concatenate([np.arange(n) == n - 1 if t.truncated else np.zeros(n, bool)
+                                     for t, n in zip(trajs, lengths, strict=True)]),
+        "next_observation": np.concatenate([t.observations[1:] for t in trajs]),
+    }
+    for name in trajs[0].events:
+        cols[name] = np.concatenate([t.events[name] for t in trajs])
+    return cols
+
+
+def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], index: int,
+                  first_id: int, route_length_m: float) -> list[dict[str, Any]]:
+    rows, offset = [], 0
+    for k, (r, p) in enumerate(zip(records, params, strict=True)):
+        rows.append({"episode_id": first_id + k, "shard": index, "row_offset": offset,
+                     "length": r.length, "seed": r.seed, **p, "return": r.ret,
+                     "terminated": r.terminated, "truncated": r.truncated,
+                     "crashed": r.collisions > 0, "success": r.collisions == 0,
+                     "km_driven": r.distance_m / 1000.0, "collisions": r.collisions,
+                     "rc_pct": min(100.0, 100.0 * r.progress_m / route_length_m)})
+        offset += r.length
+    return rows
+
+
+def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[EpisodeRecord],
+                 params: list[dict[str, Any]]) -> dict[str, Any]:
+    spec = get_spec(config.task_id)
+    first_id = index * config.episodes_per_shard
+    meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec.id),
+            "shard": index, "base_seed": config.seed, "generator_version": GENERATOR_VERSION,
+            "task_spec_sha256": spec.sha256}
+    table = schema.transitions_table(_shard_columns(records, first_id), meta)
+    path = out / schema.shard_name(index)
+    atomic_write(path, lambda tmp: schema.write_table(table, tmp))
+    return {"index": index, "path": schema.shard_name(index), "rows": table.num_rows,
+            "episodes": len(records), "first_episode_id": first_id,
+            "sha256": sha256_file(path), "content_sha256": schema.content_sha256(table),
+            "episode_rows": _episode_rows(records, params, index, first_id, spec.route_length_m)}
+
+
+def _worker(args: tuple[GenerateConfig, int]):
+    return generate_shard(*args)
+
+
+def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
+    if workers <= 1:
+        for index in todo:
+            yield index, generate_shard(config, index)
+        return
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(workers) as pool:
+        pending = []
+        for index in todo:
+            pending.append((index, pool.apply_async(_worker, ((config, index),))))
+            if len(pending) >= workers:
+                index0, job = pending.pop(0)
+                yield index0, job.get()
+        for index0, job in pending:
+            yield index0, job.get()
+
+
+def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, Any]]:
+    """Shards already finished by an earlier run of the same command (verified)."""
+    for name in (schema.MANIFEST, schema.PROGRESS):
+        path = out / name
+        if path.exists():
+            found = read_json(path, name)
+            if found.get("generator") != identity:
+                raise DatasetError(
+                    f"{out}: holds another dataset ({name}: task {found.get('task', {}).get('id')}"
+                    f", config {found.get('generator')}); choose another --out")
+    progress = out / schema.PROGRESS
+    if not progress.exists():
+        return {}
+    done = {}
+    for shard in read_json(progress, schema.PROGRESS)["shards"]:
+        path = out / shard["path"]
+        if path.exists() and sha256_file(path) == shard["sha256"]:
+            done[shard["index"]] = shard
+    return done
+
+
+def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
+             episodes_per_shard: int | None = None, progress: bool = True) -> dict[str, Any]:
+    """Generate (or resume, or verify) a dataset; returns its manifest."""
+    from splt_bench.data.reader import load
+
+    spec = get_spec(task_id)
+    if steps < 1:
+        raise DatasetError(f"--steps = {steps} should be >= 1")
+    config = GenerateConfig(task_id, steps, seed,
+                            episodes_per_shard or spec.dataset.episodes_per_shard)
+    identity = config.identity()
+    out = Path(out)
+    if (out / schema.MANIFEST).exists():
+        _check_folder(out, identity)
+        return load(out).manifest
+    out.mkdir(parents=True, exist_ok=True)
+    known = _check_folder(out, identity)   # index -> shard info, verified on disk
+    reused = set(known)
+    finished: list[dict[str, Any]] = []
+    total = 0
+
+    def todo() -> Iterator[int]:
+        index = 0
+        while True:
+            if index not in reused:
+                yield index
+            index += 1
+
+    bar = tqdm(total=steps, unit="step", desc=f"generate {task_id}", disable=not progress,
+               dynamic_ncols=True)
+    results = _results(config, todo(), workers)
+    try:
+        index = 0
+        while total < steps:
+            if index not in reused:
+                got, (records, params) = next(results)
+                assert got == index
+                records, params = _cut(records, params, steps - total)
+                known[index] = _write_shard(out, config, index, records, params)
+                atomic_write_json(out / schema.PROGRESS, compact=True, obj={
+                    "generator": identity, "task": {"id": spec.id},
+                    "shards": [known[i] for i in sorted(known)]})
+            finished.append(known[index])
+            total += known[index]["rows"]
+            bar.update(min(known[index]["rows"], steps - bar.n))
+            index += 1
+    finally:
+        results.close()
+        bar.close()
+    return _finish(out, config, identity, finished)
+
+
+def _cut(records: list[EpisodeRecord], params: list[dict[str, Any]], needed: int):
+    total = 0
+    for k, r in enumerate(records):
+        total += r.length
+        if total >= needed:
+            return records[:k + 1], params[:k + 1]
+    return records, params
+
+
+def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
+            shards: list[dict[str, Any]]) -> dict[str, Any]:
+    from splt_bench.data.reader import compute_stats, load
+
+    spec = get_spec(config.task_id)
+    rows = [row for shard in shards for row in shard["episode_rows"]]
+    episodes = schema.rows_table(rows)
+    atomic_write(out / schema.EPISODES, lambda tmp: schema.write_table(episodes, tmp))
+    manifest = {
+        "format_version": schema.FORMAT_VERSION,
+        "dataset_id": dataset_id(spec.id),
+        "dataset_name": spec.dataset.name,
+        "dataset_version": spec.dataset.version,
+        "task": {"id": spec.id, "version": spec.version, "sha256": spec.sha256,
+                 "obs_dim": spec.obs_dim, "action_dim": spec.action_dim},
+        "generator": identity,
+        "totals": {"rows": sum(s["rows"] for s in shards), "episodes": len(rows),
+                   "shards": len(shards)},
+        "shards": [{k: v for k, v in s.items() if k != "episode_rows"} for s in shards],
+        "episodes_table": {"path": schema.EPISODES, "sha256": sha256_file(out / schema.EPISODES)},
+        "episode_seeds": [row["seed"] for row in rows],
+        "libraries": library_versions(),
+        "command": " ".join(["splt-bench", "generate", spec.id, "--steps", str(config.steps),
+                             "--seed", str(config.seed)]),
+    }
+    atomic_write_json(out / schema.MANIFEST, manifest)
+    (out / schema.PROGRESS).unlink(missing_ok=True)
+    dataset = load(out)
+    compute_stats(dataset)
+    return manifest

@@ -1,0 +1,1 @@
+"""The scoring harness: agents, metrics, scoring runs, results files and leaderboards."""

@@ -1,0 +1,58 @@
+"""Built-in agents: ``autopilot`` (the task's oracle), ``random`` and ``constant``."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from splt_bench.harness.agents import BatchAction
+from splt_bench.tasks.registry import backend, resolve
+from splt_bench.tasks.spec import TaskSpec
+
+
+class RandomAgent:
+    """Uniform actions in the action space; episode ``seed`` seeds its generator."""
+
+    batched = True
+
+    def __init__(self, spec: TaskSpec) -> None:
+        from splt_bench.tasks.registry import make_vec
+
+        space = make_vec(spec.id, 1).action_space
+        self.low, self.high = space.low.astype(np.float64), space.high.astype(np.float64)
+        self.rngs: list[np.random.Generator] = []
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        self.rngs = [np.random.default_rng([s, 2]) for s in seeds]
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
+        return BatchAction(np.stack([rng.uniform(self.low, self.high) for rng in self.rngs]))
+
+
+class ConstantAgent:
+    """The same action at every step (``constant:action=1.0``; a list for several dims)."""
+
+    batched = True
+
+    def __init__(self, spec: TaskSpec, action: float | list[float]) -> None:
+        self.action = np.atleast_1d(np.asarray(action, np.float64))
+        if self.action.shape != (spec.action_dim,):
+            raise ValueError(f"action = {action!r} should have {spec.action_dim} values")
+        self.n = 0
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        self.n = len(seeds)
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
+        return BatchAction(np.tile(self.action, (self.n, 1)))
+
+
+BUILTIN_NAMES = ("autopilot", "random", "constant")
+
+
+def builder(name: str, spec: TaskSpec):
+    """The constructor of built-in agent ``name``: called as ``builder(spec, **params)``."""
+    if name == "autopilot":
+        return resolve(backend(spec).oracle).autopilot
+    return {"random": RandomAgent, "constant": ConstantAgent}[name]

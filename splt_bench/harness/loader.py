@@ -1,0 +1,133 @@
+"""Resolve ``--agent`` strings into agents.
+
+Forms, tried in this order:
+
+* a built-in name with ``:key=value`` parameters: ``autopilot:z_p=0.4``, ``random``,
+  ``constant:action=1.0`` (a comma list for several action dims);
+* ``package.module:factory[:key=value...]``: ``factory(**params)`` returns a
+  :class:`~splt_bench.harness.agents.Agent` (called once per episode) or a batched agent.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import math
+import os
+import sys
+from dataclasses import dataclass, field
+from typing import Any
+
+from splt_bench.errors import AgentSpecError
+from splt_bench.harness.agents import PerEpisodeAgents
+from splt_bench.harness.builtin import BUILTIN_NAMES, builder
+from splt_bench.tasks.spec import TaskSpec
+
+
+@dataclass
+class LoadedAgent:
+    agent: Any                       # a BatchAgent
+    spec: str                        # the string as given
+    source: str                      # builtin | factory
+    name: str
+    params: dict[str, Any]
+    label: str                       # leaderboard row; equal for runs that differ in train seed
+    config: dict[str, Any] = field(default_factory=dict)
+    dataset: dict[str, Any] | None = None
+    training_seed: int | None = None
+
+
+def parse_value(text: str) -> Any:
+    if "," in text:
+        return [parse_value(part) for part in text.split(",")]
+    lowered = text.lower()
+    if lowered in ("true", "false"):
+        return lowered == "true"
+    if lowered in ("none", "null"):
+        return None
+    for kind in (int, float):
+        try:
+            value = kind(text)
+        except ValueError:
+            continue
+        return value if math.isfinite(value) else text   # "nan", "inf" stay strings
+    return text
+
+
+def parse_params(parts: list[str], where: str) -> dict[str, Any]:
+    params = {}
+    for part in parts:
+        key, eq, value = part.partition("=")
+        if not eq or not key:
+            raise AgentSpecError(f"agent '{where}': parameter '{part}' should be key=value")
+        params[key] = parse_value(value)
+    return params
+
+
+def _check_params(fn: Any, params: dict[str, Any], where: str) -> None:
+    signature = inspect.signature(fn)
+    if any(p.kind is p.VAR_KEYWORD for p in signature.parameters.values()):
+        return
+    known = [n for n in signature.parameters if n not in ("spec", "task")]
+    for key in params:
+        if key not in known:
+            raise AgentSpecError(f"agent '{where}': unknown parameter '{key}' "
+                                 f"(known: {', '.join(known) or 'none'})")
+
+
+def _label(name: str, params: dict[str, Any]) -> str:
+    return ":".join([name] + [f"{k}={_fmt(v)}" for k, v in sorted(params.items())])
+
+
+def _fmt(value: Any) -> str:
+    return ",".join(map(str, value)) if isinstance(value, list) else str(value)
+
+
+def load_agent(text: str, spec: TaskSpec, step_timeout: float | None = 30.0) -> LoadedAgent:
+    head, *rest = text.split(":")
+    if head in BUILTIN_NAMES:
+        make = builder(head, spec)
+        params = parse_params(rest, text)
+        _check_params(make, params, text)
+        try:
+            agent = make(spec, **params)
+        except (TypeError, ValueError) as e:
+            raise AgentSpecError(f"agent '{text}': {e}") from None
+        return LoadedAgent(agent, text, "builtin", head, params, _label(head, params))
+    if rest and "=" not in rest[0]:
+        return _load_factory(text, head, rest[0], parse_params(rest[1:], text), step_timeout)
+    raise AgentSpecError(f"unknown agent '{text}': not a built-in ({', '.join(BUILTIN_NAMES)}) "
+                         "nor 'package.module:factory'")
+
+
+def _load_factory(text: str, module_name: str, attr: str, params: dict[str, Any],
+                  step_timeout: float | None) -> LoadedAgent:
+    if os.getcwd() not in sys.path:
+        sys.path.insert(0, os.getcwd())   # as `python -m` does, so local modules import
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as e:
+        raise AgentSpecError(f"agent '{text}': cannot import module '{module_name}' "
+                             f"({e})") from None
+    factory = getattr(module, attr, None)
+    if not callable(factory):
+        raise AgentSpecError(f"agent '{text}': module '{module_name}' has no callable '{attr}'")
+    _check_params(factory, params, text)
+    try:
+        first = factory(**params)
+    except Exception as e:
+        raise AgentSpecError(f"agent '{text}': factory raised {type(e).__name__}: {e}") from None
+    if getattr(first, "batched", False):
+        agent = first
+    elif callable(getattr(first, "reset", None)) and callable(getattr(first, "act", None)):
+        made = [first]
+
+        def make() -> Any:
+            return made.pop() if made else factory(**params)
+
+        agent = PerEpisodeAgents(make, step_timeout)
+    else:
+        raise AgentSpecError(f"agent '{text}': factory returned {type(first).__name__}, which "
+                             "has no reset(task, seed) and act(observation)")
+    return LoadedAgent(agent, text, "factory", f"{module_name}:{attr}", params,
+                       _label(f"{module_name}:{attr}", params))

@@ -1,0 +1,93 @@
+"""The task registry: spec files in ``tasks/`` keyed by id, and their backends.
+
+Backends are named by strings and imported on first use, so ``import splt_bench`` does not import
+SUMO or highway-env.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from functools import cache
+from typing import Any
+
+import gymnasium as gym
+
+from splt_bench.errors import SpecError, UnknownTaskError
+from splt_bench.resources import tasks_dir
+from splt_bench.tasks.spec import TaskSpec, load_spec
+
+
+@dataclass(frozen=True)
+class Backend:
+    """Where a backend's pieces live, as ``module:attribute`` strings."""
+
+    env: str            # gymnasium.Env class taking (spec)
+    vec: str            # VecTask class taking (spec, num_envs)
+    eval_options: str   # function (spec, seed) -> reset options of an evaluation seed
+    oracle: str         # oracle module (see splt_bench.oracles)
+
+
+BACKENDS: dict[str, Backend] = {
+    "brake_or_go": Backend(
+        env="splt_bench.tasks.brake_or_go:BrakeOrGoEnv",
+        vec="splt_bench.tasks.brake_or_go:BrakeOrGoVec",
+        eval_options="splt_bench.tasks.brake_or_go:eval_options",
+        oracle="splt_bench.oracles.brake_or_go",
+    ),
+}
+
+
+def resolve(target: str) -> Any:
+    module, _, attr = target.partition(":")
+    obj = importlib.import_module(module)
+    return getattr(obj, attr) if attr else obj
+
+
+@cache
+def _specs() -> dict[str, TaskSpec]:
+    specs: dict[str, TaskSpec] = {}
+    for path in sorted(tasks_dir().glob("*.toml")):
+        spec = load_spec(path)
+        if spec.backend not in BACKENDS:
+            raise SpecError(f"{path}: field 'backend' = {spec.backend!r} is not one of "
+                            f"{', '.join(sorted(BACKENDS))}")
+        specs[spec.id] = spec
+    return specs
+
+
+def list_tasks() -> list[TaskSpec]:
+    return list(_specs().values())
+
+
+def get_spec(task_id: str) -> TaskSpec:
+    specs = _specs()
+    if task_id not in specs:
+        raise UnknownTaskError(f"unknown task '{task_id}' (known: {', '.join(specs)})")
+    return specs[task_id]
+
+
+def backend(spec: TaskSpec) -> Backend:
+    return BACKENDS[spec.backend]
+
+
+def make_env(task_id: str) -> gym.Env:
+    spec = get_spec(task_id)
+    return resolve(backend(spec).env)(spec)
+
+
+def make_vec(task_id: str, num_envs: int):
+    spec = get_spec(task_id)
+    return resolve(backend(spec).vec)(spec, num_envs)
+
+
+def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any] | None:
+    return resolve(backend(spec).eval_options)(spec, seed)
+
+
+def register_gymnasium_envs() -> None:
+    for spec in list_tasks():
+        if spec.gym_id not in gym.registry:
+            gym.register(id=spec.gym_id, entry_point=backend(spec).env,
+                         kwargs={"spec": spec}, max_episode_steps=spec.max_steps,
+                         disable_env_checker=True)
