@@ -48,3 +48,56 @@ def bench_generate(steps: int = 100_000) -> dict[str, Any]:
     return {"steps": manifest["totals"]["rows"], "generate_wall_s": round(wall, 3),
             "generate_steps_per_s": round(rate), "plain_loop_steps_per_s": round(loop_rate),
             "plain_loop_steps_measured": loop_steps, "ratio": round(rate / loop_rate, 1)}
+
+
+def _median_ms(fn, repeats: int) -> float:
+    for _ in range(3):
+        fn()
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - started)
+    return float(np.median(times) * 1000)
+
+
+def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
+    """SPLT decision latency (32 latent pairs, h 5, history 5), cached against naive recompute,
+    for the ``cpu`` recipe's model (the shipped reference size) and the paper's size; and
+    training throughput of the ``cpu`` recipe's model in fp32 and bf16."""
+    import torch
+
+    from splt_bench.models.recipes import RECIPES
+    from splt_bench.models.splt import SPLT, SPLTConfig
+    from splt_bench.planners.splt_search import plan
+
+    torch.manual_seed(0)
+    obs, act = torch.randn(1, 5, 4) * 10, torch.randn(1, 4, 1)
+    figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(), "candidates": 32,
+                               "horizon": 5, "history": 5}
+    for prefix, overrides in (("", RECIPES["cpu"][0]), ("paper_", {})):
+        model = SPLT(SPLTConfig(**overrides)).eval()
+        cached = _median_ms(lambda m=model: plan(m, obs, act, 5, cached=True), repeats)
+        naive = _median_ms(lambda m=model: plan(m, obs, act, 5, cached=False), repeats)
+        figures.update({f"{prefix}cached_ms": round(cached, 2),
+                        f"{prefix}naive_ms": round(naive, 2),
+                        f"{prefix}ratio": round(naive / cached, 2)})
+
+    model = SPLT(SPLTConfig(**RECIPES["cpu"][0]))
+    batch_size = RECIPES["cpu"][1].batch_size
+    batch = {"observations": torch.randn(batch_size, 10, 4),
+             "actions": torch.randn(batch_size, 10, 1),
+             "next_observations": torch.randn(batch_size, 10, 4),
+             "rewards": torch.randn(batch_size, 10), "values": torch.randn(batch_size, 10),
+             "mask": torch.ones(batch_size, 10)}
+    optimiser = torch.optim.AdamW(model.parameters(), lr=1e-4)
+    for name, bf16 in (("fp32", False), ("bf16", True)):
+        def update(bf16=bf16):
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+                loss, _ = model.loss(batch)
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+        ms = _median_ms(update, train_updates)
+        figures[f"train_samples_per_s_{name}"] = round(batch_size / (ms / 1000))
+    return figures

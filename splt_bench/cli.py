@@ -176,6 +176,29 @@ def demo(
     run(out_dir, steps, out)
 
 
+@app.command()
+@_errors
+def train(
+    model: Annotated[str, typer.Argument(help="model kind: splt")],
+    dataset: Annotated[Path, typer.Option(help="dataset folder")],
+    out_dir: Annotated[Path, typer.Option("--out", help="checkpoint folder")],
+    seed: Annotated[int, typer.Option(help="training seed")] = 0,
+    recipe: Annotated[str, typer.Option(help="cpu (fast, default) or paper")] = "cpu",
+    updates: Annotated[int | None, typer.Option(help="override the recipe's updates")] = None,
+    bf16: Annotated[bool | None, typer.Option(help="override the recipe's bf16 autocast")]
+    = None,
+    threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+) -> None:
+    """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
+    from splt_bench.models.recipes import fit
+
+    meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress)
+    logs = meta["final_logs"]
+    out.print(f"{model} trained for {meta['updates']} updates ({meta['train_wall_s_this_run']} s"
+              f" this run); final loss {logs['loss']:.4f}; checkpoint in {out_dir}")
+
+
 @bench_app.command("generate")
 @_errors
 def bench_generate(
@@ -185,7 +208,21 @@ def bench_generate(
     """Dataset generation wall time against a plain per-step loop over the single env."""
     from splt_bench.bench import bench_generate as run
 
-    figures = run(steps)
+    _report(run(steps), json_file)
+
+
+@bench_app.command("planner")
+@_errors
+def bench_planner(
+    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+) -> None:
+    """SPLT decision latency, cached against naive decoding, and training samples/s."""
+    from splt_bench.bench import bench_planner as run
+
+    _report(run(), json_file)
+
+
+def _report(figures: dict, json_file: Path | None) -> None:
     for key, value in figures.items():
         out.print(f"{key:>28}: {value}", highlight=False)
     if json_file is not None:

@@ -86,3 +86,16 @@ def test_leaderboard_is_deterministic(results_dir, tmp_path):
     md = (tmp_path / "a" / "tables/brake-or-go-v1.md").read_text()
     assert "| trained | 3 | 60 | 72.0 ± 2.0 |" in md
 
+
+
+def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path):
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent / "leaderboard"
+    publish([root / "results"], tmp_path)
+    for sub in ("tables", "plots"):
+        for committed in sorted((root / sub).iterdir()):
+            assert (tmp_path / sub / committed.name).read_bytes() == committed.read_bytes(), (
+                f"{committed} is stale: run `splt-bench leaderboard leaderboard/results "
+                "--out leaderboard`")
+    assert (tmp_path / "index.html").read_bytes() == (root / "index.html").read_bytes()

@@ -4,6 +4,8 @@ Forms, tried in this order:
 
 * a built-in name with ``:key=value`` parameters: ``autopilot:z_p=0.4``, ``random``,
   ``constant:action=1.0`` (a comma list for several action dims);
+* a trained checkpoint folder, or the name of a reference checkpoint shipped with the package
+  (``splt-toy-reference``), with agent options: ``runs/splt-s0:planner=max``;
 * ``package.module:factory[:key=value...]``: ``factory(**params)`` returns a
   :class:`~splt_bench.harness.agents.Agent` (called once per episode) or a batched agent.
 """
@@ -16,6 +18,7 @@ import math
 import os
 import sys
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from splt_bench.errors import AgentSpecError
@@ -55,13 +58,18 @@ def parse_value(text: str) -> Any:
 
 
 def parse_params(parts: list[str], where: str) -> dict[str, Any]:
-    params = {}
+    """``key=value`` parts; a part without ``=`` after one continues its value (cvar:0.1)."""
+    raw: dict[str, str] = {}
     for part in parts:
         key, eq, value = part.partition("=")
-        if not eq or not key:
+        if eq and key:
+            raw[key] = value
+        elif raw and not eq:
+            last = next(reversed(raw))
+            raw[last] = f"{raw[last]}:{part}"
+        else:
             raise AgentSpecError(f"agent '{where}': parameter '{part}' should be key=value")
-        params[key] = parse_value(value)
-    return params
+    return {key: parse_value(value) for key, value in raw.items()}
 
 
 def _check_params(fn: Any, params: dict[str, Any], where: str) -> None:
@@ -94,10 +102,35 @@ def load_agent(text: str, spec: TaskSpec, step_timeout: float | None = 30.0) -> 
         except (TypeError, ValueError) as e:
             raise AgentSpecError(f"agent '{text}': {e}") from None
         return LoadedAgent(agent, text, "builtin", head, params, _label(head, params))
+    folder = reference_checkpoint(head) or Path(head)
+    if folder.is_dir() and (folder / "config.json").exists():
+        return _load_checkpoint(text, folder, parse_params(rest, text), spec)
     if rest and "=" not in rest[0]:
         return _load_factory(text, head, rest[0], parse_params(rest[1:], text), step_timeout)
-    raise AgentSpecError(f"unknown agent '{text}': not a built-in ({', '.join(BUILTIN_NAMES)}) "
-                         "nor 'package.module:factory'")
+    raise AgentSpecError(f"unknown agent '{text}': not a built-in ({', '.join(BUILTIN_NAMES)}), "
+                         "a checkpoint folder nor 'package.module:factory'")
+
+
+def reference_checkpoint(name: str) -> Path | None:
+    """The folder of a reference checkpoint shipped in ``splt_bench/reference_models``."""
+    folder = Path(__file__).resolve().parent.parent / "reference_models" / name
+    return folder if name and "/" not in name and folder.is_dir() else None
+
+
+def _load_checkpoint(text: str, folder: Path, params: dict[str, Any],
+                     spec: TaskSpec) -> LoadedAgent:
+    from splt_bench.models.agents import checkpoint_agent
+
+    try:
+        agent, config, meta = checkpoint_agent(folder, spec, **params)
+    except TypeError as e:
+        raise AgentSpecError(f"agent '{text}': {e}") from None
+    except ValueError as e:
+        raise AgentSpecError(f"agent '{text}': {e}") from None
+    kind = config["kind"]
+    return LoadedAgent(agent, text, "checkpoint", kind, params, _label(kind, params),
+                       config=config, dataset=meta.get("dataset"),
+                       training_seed=meta.get("training_seed"))
 
 
 def _load_factory(text: str, module_name: str, attr: str, params: dict[str, Any],

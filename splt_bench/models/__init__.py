@@ -1,0 +1,1 @@
+"""Models on one shared GPT stack: SPLT (reference), and the baselines."""

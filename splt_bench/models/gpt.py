@@ -1,0 +1,127 @@
+"""The one GPT block and stack shared by SPLT, DT, TT and BC (after minGPT / nanoGPT).
+
+Pre-LN blocks: x + attn(LN(x)), then x + MLP(LN(x)) with a 4x GELU MLP; a final LayerNorm. The
+attention is causal or full (the SPLT encoders), and can decode incrementally with a
+:class:`KVCache` holding each layer's keys and values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+
+@dataclass
+class GPTConfig:
+    n_layer: int = 4
+    n_head: int = 8
+    n_embd: int = 128
+    dropout: float = 0.1
+    block_size: int = 20      # tokens the positional embedding covers
+
+
+class KVCache:
+    """Keys and values per layer, each (B, n_head, L, head_dim); grows as tokens are appended."""
+
+    def __init__(self, n_layer: int) -> None:
+        self.k: list[torch.Tensor | None] = [None] * n_layer
+        self.v: list[torch.Tensor | None] = [None] * n_layer
+
+    @property
+    def length(self) -> int:
+        return 0 if self.k[0] is None else self.k[0].shape[2]
+
+    def select(self, rows: torch.Tensor) -> None:
+        """Keep (and repeat) batch rows: row b of the new cache is row ``rows[b]`` of the old."""
+        self.k = [None if k is None else k[rows] for k in self.k]
+        self.v = [None if v is None else v[rows] for v in self.v]
+
+
+class SelfAttention(nn.Module):
+    def __init__(self, cfg: GPTConfig) -> None:
+        super().__init__()
+        assert cfg.n_embd % cfg.n_head == 0
+        self.n_head, self.dropout = cfg.n_head, cfg.dropout
+        self.qkv = nn.Linear(cfg.n_embd, 3 * cfg.n_embd)
+        self.proj = nn.Linear(cfg.n_embd, cfg.n_embd)
+        self.resid_drop = nn.Dropout(cfg.dropout)
+
+    def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None = None,
+                layer: int = 0) -> torch.Tensor:
+        B, T, E = x.shape
+        q, k, v = self.qkv(x).split(E, dim=2)
+        q, k, v = (t.view(B, T, self.n_head, E // self.n_head).transpose(1, 2) for t in (q, k, v))
+        if cache is not None:
+            if cache.k[layer] is not None:
+                k = torch.cat([cache.k[layer], k], dim=2)
+                v = torch.cat([cache.v[layer], v], dim=2)
+            cache.k[layer], cache.v[layer] = k, v
+        L = k.shape[2]
+        mask, is_causal = None, False
+        if causal and T == L:
+            is_causal = True
+        elif causal:   # T new queries at positions L - T .. L - 1 attend to keys 0 .. their own
+            mask = torch.arange(L, device=x.device)[None, :] <= torch.arange(
+                L - T, L, device=x.device)[:, None]
+        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask, is_causal=is_causal,
+                                           dropout_p=self.dropout if self.training else 0.0)
+        y = y.transpose(1, 2).reshape(B, T, E)          # (B, T, E)
+        return self.resid_drop(self.proj(y))
+
+
+class Block(nn.Module):
+    def __init__(self, cfg: GPTConfig) -> None:
+        super().__init__()
+        self.ln1, self.ln2 = nn.LayerNorm(cfg.n_embd), nn.LayerNorm(cfg.n_embd)
+        self.attn = SelfAttention(cfg)
+        self.mlp = nn.Sequential(nn.Linear(cfg.n_embd, 4 * cfg.n_embd), nn.GELU(),
+                                 nn.Linear(4 * cfg.n_embd, cfg.n_embd), nn.Dropout(cfg.dropout))
+
+    def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None, layer: int):
+        x = x + self.attn(self.ln1(x), causal, cache, layer)
+        return x + self.mlp(self.ln2(x))
+
+
+class GPT(nn.Module):
+    """A stack of blocks over token embeddings (B, T, E) -> hidden states (B, T, E)."""
+
+    def __init__(self, cfg: GPTConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.drop = nn.Dropout(cfg.dropout)
+        self.blocks = nn.ModuleList(Block(cfg) for _ in range(cfg.n_layer))
+        self.ln_f = nn.LayerNorm(cfg.n_embd)
+
+    def forward(self, x: torch.Tensor, causal: bool = True,
+                cache: KVCache | None = None) -> torch.Tensor:
+        x = self.drop(x)
+        for i, block in enumerate(self.blocks):
+            x = block(x, causal, cache, i)
+        return self.ln_f(x)
+
+    def new_cache(self) -> KVCache:
+        return KVCache(self.cfg.n_layer)
+
+
+def init_weights(module: nn.Module) -> None:
+    """minGPT init: Linear and Embedding weights N(0, 0.02), zero biases, LayerNorm (1, 0)."""
+    if isinstance(module, nn.Linear | nn.Embedding):
+        nn.init.normal_(module.weight, mean=0.0, std=0.02)
+        if isinstance(module, nn.Linear) and module.bias is not None:
+            nn.init.zeros_(module.bias)
+    elif isinstance(module, nn.LayerNorm):
+        nn.init.ones_(module.weight)
+        nn.init.zeros_(module.bias)
+
+
+def param_groups(model: nn.Module, weight_decay: float) -> list[dict]:
+    """AdamW groups: decay the weights of Linear layers only (minGPT's rule)."""
+    decay, no_decay = [], []
+    for module in model.modules():
+        for name, p in module.named_parameters(recurse=False):
+            (decay if isinstance(module, nn.Linear) and name == "weight" else no_decay).append(p)
+    return [{"params": decay, "weight_decay": weight_decay},
+            {"params": no_decay, "weight_decay": 0.0}]

@@ -1,0 +1,181 @@
+"""The SPLT Transformer (Villaflor et al., ICML 2022, section 4): a policy VAE and a world VAE.
+
+Four networks on the shared GPT stack, all over the same tokens (one per observation, one per
+action, normalised by the dataset statistics):
+
+* world encoder q_w and policy encoder q_pi: full attention, mean over the (unpadded) token
+  outputs, an MLP to n independent c-way categoricals, straight-through samples;
+* policy decoder f_pi (causal): predicts a_t at the token of o_t;
+* world decoder f_w (causal): predicts, at the token of a_t, the normalised delta o_{t+1} - o_t,
+  the reward r_t and the discounted return V_t of s_{t+1}.
+
+Each latent becomes one embedding added to every token of its decoder. Loss: 5 x action MSE +
+next-observation, reward and value MSEs (normalised units) + beta (KL_w + KL_pi) to the uniform
+prior, in bits. Per-task defaults follow the reference configs (splt-model.md, section 9).
+
+Difference from the reference code (documented): the encoders average over the unpadded tokens
+only; the reference also pools the zero padding past an episode's end.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+from splt_bench.data.reader import DatasetStats
+from splt_bench.models.gpt import GPT, GPTConfig, KVCache, init_weights
+from splt_bench.models.latents import LatentEmbedding, kl_to_uniform_bits, sample_straight_through
+from splt_bench.models.tokens import StepTokens
+
+
+@dataclass
+class SPLTConfig:
+    """SPLT hyperparameters; defaults are the paper's toy values (reference toy config)."""
+
+    obs_dim: int = 4
+    act_dim: int = 1
+    n_layer: int = 4           # per network, all four the same size
+    n_head: int = 8
+    n_embd: int = 128
+    dropout: float = 0.1
+    c: int = 2                 # values per latent
+    n_w: int = 2               # world latents
+    n_pi: int = 3              # policy latents (c^(n_w + n_pi) = 32 candidates)
+    beta: float = 1e-3         # KL weight
+    window: int = 10           # K, training window in steps
+    history: int = 5           # k, planning context in steps
+    horizon: int = 5           # h, planning horizon in steps
+    gamma: float = 0.99
+    action_weight: float = 5.0
+
+    @property
+    def block_size(self) -> int:
+        return 2 * max(self.window, self.history + self.horizon)
+
+    def gpt(self) -> GPTConfig:
+        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
+
+
+# Reference values per task family (splt-model.md, section 9).
+TASK_DEFAULTS = {
+    "brake_or_go": dict(n_w=2, n_pi=3, beta=1e-3, history=5, horizon=5),
+    "sumo": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
+    "highway": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
+}
+
+
+class Normaliser(nn.Module):
+    """Dataset statistics as buffers, so they travel inside the checkpoint."""
+
+    def __init__(self, obs_dim: int, act_dim: int) -> None:
+        super().__init__()
+        for name, dim in (("obs", obs_dim), ("act", act_dim), ("delta", obs_dim),
+                          ("reward", 1), ("value", 1)):
+            self.register_buffer(f"{name}_mean", torch.zeros(dim))
+            self.register_buffer(f"{name}_std", torch.ones(dim))
+
+    def set(self, stats: DatasetStats) -> None:
+        for name in ("obs", "act", "delta", "reward", "value"):
+            for kind in ("mean", "std"):
+                value = torch.as_tensor(getattr(stats, f"{name}_{kind}"), dtype=torch.float32)
+                getattr(self, f"{name}_{kind}").copy_(value.reshape(-1))
+
+    def norm(self, name: str, x: torch.Tensor) -> torch.Tensor:
+        return (x - getattr(self, f"{name}_mean")) / getattr(self, f"{name}_std")
+
+    def denorm(self, name: str, x: torch.Tensor) -> torch.Tensor:
+        return x * getattr(self, f"{name}_std") + getattr(self, f"{name}_mean")
+
+
+class Encoder(nn.Module):
+    """q(z | trajectory): full attention, masked mean over tokens, MLP to (n, c) logits."""
+
+    def __init__(self, cfg: SPLTConfig, n_latent: int) -> None:
+        super().__init__()
+        self.n, self.c = n_latent, cfg.c
+        self.tokens = StepTokens(cfg.obs_dim, cfg.act_dim, cfg.n_embd, cfg.block_size)
+        self.gpt = GPT(cfg.gpt())
+        self.head = nn.Sequential(nn.Linear(cfg.n_embd, cfg.n_embd), nn.GELU(),
+                                  nn.Linear(cfg.n_embd, n_latent * cfg.c))
+
+    def forward(self, obs: torch.Tensor, act: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        x = self.tokens.interleave(obs, act)
+        x = x + self.tokens.positions(0, x.shape[1])
+        h = self.gpt(x, causal=False)                                # (B, 2K, E)
+        m = mask.repeat_interleave(2, dim=1).unsqueeze(-1)           # (B, 2K, 1)
+        pooled = (h * m).sum(1) / m.sum(1).clamp(min=1.0)
+        return self.head(pooled).view(-1, self.n, self.c)
+
+
+class Decoder(nn.Module):
+    """A causal stack whose every token gets the latent embedding; heads read chosen tokens."""
+
+    def __init__(self, cfg: SPLTConfig, n_latent: int, heads: dict[str, int]) -> None:
+        super().__init__()
+        self.tokens = StepTokens(cfg.obs_dim, cfg.act_dim, cfg.n_embd, cfg.block_size)
+        self.latent = LatentEmbedding(n_latent, cfg.c, cfg.n_embd)
+        self.gpt = GPT(cfg.gpt())
+        self.heads = nn.ModuleDict({k: nn.Linear(cfg.n_embd, d) for k, d in heads.items()})
+
+    def hidden(self, x: torch.Tensor, start: int, z_emb: torch.Tensor,
+               cache: KVCache | None = None) -> torch.Tensor:
+        """Token embeddings (B, T, E) at positions start.. -> hidden states (B, T, E)."""
+        x = x + self.tokens.positions(start, x.shape[1]) + z_emb[:, None]
+        return self.gpt(x, causal=True, cache=cache)
+
+    def read(self, h: torch.Tensor) -> dict[str, torch.Tensor]:
+        return {k: head(h) for k, head in self.heads.items()}
+
+
+class SPLT(nn.Module):
+    def __init__(self, cfg: SPLTConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim)
+        self.world_encoder = Encoder(cfg, cfg.n_w)
+        self.policy_encoder = Encoder(cfg, cfg.n_pi)
+        self.policy_decoder = Decoder(cfg, cfg.n_pi, {"action": cfg.act_dim})
+        self.world_decoder = Decoder(cfg, cfg.n_w, {"delta": cfg.obs_dim, "reward": 1,
+                                                    "value": 1})
+        self.apply(init_weights)
+
+    def config_dict(self) -> dict:
+        return asdict(self.cfg)
+
+    def loss(self, batch: dict[str, torch.Tensor]) -> tuple[torch.Tensor, dict[str, float]]:
+        """Negative ELBOs of both VAEs on a batch of windows (``OfflineDataset.windows`` keys)."""
+        nm = self.norm
+        mask = batch["mask"]                                           # (B, K)
+        obs, act = nm.norm("obs", batch["observations"]), nm.norm("act", batch["actions"])
+        delta = nm.norm("delta", batch["next_observations"] - batch["observations"])
+        reward = nm.norm("reward", batch["rewards"].unsqueeze(-1))
+        value = nm.norm("value", batch["values"].unsqueeze(-1))
+        obs, act = obs * mask[..., None], act * mask[..., None]
+
+        logits_w = self.world_encoder(obs, act, mask)
+        logits_pi = self.policy_encoder(obs, act, mask)
+        z_w, z_pi = sample_straight_through(logits_w), sample_straight_through(logits_pi)
+
+        def mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+            per_step = ((pred.float() - target) ** 2).sum(-1)          # (B, K)
+            return (per_step * mask).sum() / mask.sum()
+
+        tokens_pi = self.policy_decoder.tokens.interleave(obs, act)
+        h_pi = self.policy_decoder.hidden(tokens_pi, 0, self.policy_decoder.latent(z_pi))
+        action_loss = mse(self.policy_decoder.read(h_pi[:, 0::2])["action"], act)
+
+        tokens_w = self.world_decoder.tokens.interleave(obs, act)
+        h_w = self.world_decoder.hidden(tokens_w, 0, self.world_decoder.latent(z_w))
+        out = self.world_decoder.read(h_w[:, 1::2])
+        obs_loss, reward_loss = mse(out["delta"], delta), mse(out["reward"], reward)
+        value_loss = mse(out["value"], value)
+
+        kl_w, kl_pi = kl_to_uniform_bits(logits_w), kl_to_uniform_bits(logits_pi)
+        loss = (self.cfg.action_weight * action_loss + obs_loss + reward_loss + value_loss
+                + self.cfg.beta * (kl_w + kl_pi))
+        logs = {"loss": loss.item(), "action": action_loss.item(), "obs": obs_loss.item(),
+                "reward": reward_loss.item(), "value": value_loss.item(),
+                "kl_w": kl_w.item(), "kl_pi": kl_pi.item()}
+        return loss, logs

@@ -1,0 +1,114 @@
+"""The shared training loop: it only calls ``model.loss(batch)``.
+
+AdamW with weight decay on Linear weights only, global-norm gradient clipping, a linear warmup
+followed by a constant or cosine learning rate that is written into the optimiser at every update
+(the reference computed a warmup but never applied it), optional bf16 autocast, a progress bar,
+periodic checkpoints (``checkpoints/step-NNNNNN``, each written to a temp folder and renamed), and
+resume from the latest one.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from splt_bench.models import checkpoint
+from splt_bench.models.gpt import param_groups
+
+
+@dataclass
+class TrainConfig:
+    """Optimisation settings; defaults are the reference's (splt-model.md, section 7)."""
+
+    updates: int = 19_500          # toy: n_epochs_ref 5 -> about 5e6 windows at batch 256
+    batch_size: int = 256
+    lr: float = 1e-4
+    weight_decay: float = 0.1
+    betas: tuple[float, float] = (0.9, 0.95)
+    grad_clip: float = 1.0
+    warmup: int = 0                # linear warmup updates
+    schedule: str = "constant"     # "constant" or "cosine" (to min_lr_frac x lr) after warmup
+    min_lr_frac: float = 0.1
+    bf16: bool = False             # bf16 autocast on the CPU
+    seed: int = 0
+    checkpoint_every: int = 500
+    threads: int | None = None     # torch intra-op threads (None: torch's default)
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def lr_at(self, update: int) -> float:
+        if update < self.warmup:
+            return self.lr * (update + 1) / self.warmup
+        if self.schedule == "constant":
+            return self.lr
+        if self.schedule == "cosine":
+            progress = (update - self.warmup) / max(1, self.updates - self.warmup)
+            floor = self.min_lr_frac * self.lr
+            return floor + (self.lr - floor) * 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
+        raise ValueError(f"schedule = {self.schedule!r} should be 'constant' or 'cosine'")
+
+
+def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
+    d = asdict(cfg)
+    for key in ("updates", "checkpoint_every", "threads"):
+        d.pop(key)
+    d["betas"] = list(d["betas"])
+    return d
+
+
+def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg: TrainConfig,
+          out: Path, meta: dict[str, Any], progress: bool = True) -> dict[str, Any]:
+    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``."""
+    if cfg.threads:
+        torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    data = {k: torch.as_tensor(v) for k, v in windows.items()}
+    n = len(data["mask"])
+    optimiser = torch.optim.AdamW(param_groups(model, cfg.weight_decay), lr=cfg.lr,
+                                  betas=cfg.betas)
+    sampler = torch.Generator().manual_seed(cfg.seed)
+    start, history = 0, []
+    latest = checkpoint.latest_training_state(out)
+    if latest is not None:
+        start, history = checkpoint.load_training_state(
+            latest, model, optimiser, sampler, kind, _resume_identity(cfg))
+    model.train()
+    bar = tqdm(total=cfg.updates, initial=start, desc=f"train {kind}", unit="upd",
+               disable=not progress, dynamic_ncols=True)
+    started, logs = time.perf_counter(), {}
+    for update in range(start, cfg.updates):
+        lr = cfg.lr_at(update)
+        for group in optimiser.param_groups:
+            group["lr"] = lr
+        idx = torch.randint(0, n, (cfg.batch_size,), generator=sampler)
+        batch = {k: v[idx] for k, v in data.items()}
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+            loss, logs = model.loss(batch)
+        optimiser.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+        optimiser.step()
+        logs["lr"] = lr
+        if update % 50 == 0 or update == cfg.updates - 1:
+            history.append({"update": update, **logs})
+            bar.set_postfix(loss=f"{logs['loss']:.3f}", lr=f"{lr:.1e}")
+        bar.update(1)
+        done = update + 1
+        if done % cfg.checkpoint_every == 0 and done < cfg.updates:
+            checkpoint.save_training_state(out, done, model, optimiser, sampler, kind,
+                                           _resume_identity(cfg), history)
+    bar.close()
+    model.eval()
+    wall = time.perf_counter() - started
+    meta = {**meta, "updates": cfg.updates, "train_wall_s_this_run": round(wall, 1),
+            "final_logs": logs, "loss_history": history}
+    checkpoint.save(out, model, kind, {"train": asdict(cfg)}, meta)
+    shutil.rmtree(out / checkpoint.TRAINING_STATES, ignore_errors=True)
+    return meta

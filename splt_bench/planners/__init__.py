@@ -1,0 +1,1 @@
+"""Test-time planners that turn trained models into agents."""

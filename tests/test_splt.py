@@ -1,0 +1,174 @@
+import json
+import math
+import shutil
+
+import numpy as np
+import pytest
+import torch
+
+from splt_bench.data import load
+from splt_bench.errors import AgentSpecError
+from splt_bench.harness.score import score
+from splt_bench.models import checkpoint
+from splt_bench.models.latents import enumerate_latents, kl_to_uniform_bits, pair_indices
+from splt_bench.models.splt import SPLT, SPLTConfig
+from splt_bench.models.train import TrainConfig, train
+from splt_bench.planners.splt_search import aggregate, candidate_grid, plan, select
+
+TINY = dict(n_layer=1, n_head=2, n_embd=32)
+
+
+def index_of(onehot):
+    c = onehot.shape[-1]
+    digits = onehot.argmax(-1)
+    return sum(int(d) * c ** (len(digits) - 1 - k) for k, d in enumerate(digits))
+
+
+def test_latent_enumeration_matches_the_selection_reshape():
+    w_of, pi_of = pair_indices(2, 3, 2)
+    z_w, z_pi = enumerate_latents(2, 2)[w_of], enumerate_latents(3, 2)[pi_of]
+    assert z_w.shape == (32, 2, 2) and z_pi.shape == (32, 3, 2)
+    assert [index_of(z) for z in enumerate_latents(3, 2)] == list(range(8))
+    total = torch.tensor([10.0 * index_of(w) + index_of(p) for w, p in zip(z_w, z_pi)])
+    grid = candidate_grid(total.repeat(3), 3, 4, 8)          # 3 episodes
+    for j in range(4):
+        for i in range(8):
+            assert grid[1, j, i] == 10 * j + i
+
+
+def test_max_min_picks_the_robust_policy():
+    # R[j (world), i (policy)]: policy 0 wins big in world 0 and crashes in world 1
+    returns = torch.tensor([[[90.0, 60.0, 50.0], [-50.0, 55.0, 52.0]]])
+    best, value = select(returns, "min")
+    assert best.item() == 1 and value.item() == 55.0
+    best, value = select(returns, "max")
+    assert best.item() == 0 and value.item() == 90.0
+    assert select(returns, "mean")[0].item() == 1
+    assert aggregate(returns, "cvar:0.5").tolist() == [[-50.0, 55.0, 50.0]]
+
+
+def test_kl_matches_its_closed_form():
+    logits = torch.randn(7, 3, 2)
+    p = logits.softmax(-1)
+    entropy_bits = -(p * p.log2()).sum(-1)
+    expected = (math.log2(2) - entropy_bits).sum(-1).mean()
+    assert kl_to_uniform_bits(logits).item() == pytest.approx(expected.item(), rel=1e-5)
+    q = p[..., 1]
+    reference = (q * q.log2() + (1 - q) * (1 - q).log2() + 1).sum(-1).mean()   # the ref's form
+    assert kl_to_uniform_bits(logits).item() == pytest.approx(reference.item(), rel=1e-5)
+    assert kl_to_uniform_bits(torch.zeros(4, 2, 3)).item() == pytest.approx(0.0, abs=1e-6)
+
+
+def test_cached_planner_equals_naive():
+    torch.manual_seed(0)
+    model = SPLT(SPLTConfig(**TINY)).eval()
+    obs, act = torch.randn(3, 5, 4) * 5, torch.randn(3, 4, 1)
+    for k, h in [(5, 5), (1, 3), (3, 1)]:
+        a1, _, R1 = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=True)
+        a2, _, R2 = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=False)
+        torch.testing.assert_close(R1, R2, atol=1e-4, rtol=1e-5)
+        torch.testing.assert_close(a1, a2, atol=1e-5, rtol=1e-5)
+
+
+def test_learning_rate_schedule_is_applied():
+    cfg = TrainConfig(updates=100, lr=1e-3, warmup=10, schedule="cosine", min_lr_frac=0.1)
+    assert cfg.lr_at(0) == pytest.approx(1e-4) and cfg.lr_at(9) == pytest.approx(1e-3)
+    assert cfg.lr_at(99) == pytest.approx(1e-4, rel=0.01)
+    assert TrainConfig(lr=1e-4).lr_at(5000) == 1e-4
+
+
+def tiny_model(dataset):
+    torch.manual_seed(0)
+    model = SPLT(SPLTConfig(**TINY))
+    model.norm.set(dataset.stats())
+    return model
+
+
+def test_short_training_lowers_the_loss_and_round_trips(small_dataset, tmp_path):
+    dataset = load(small_dataset)
+    model = tiny_model(dataset)
+    cfg = TrainConfig(updates=80, batch_size=64, lr=3e-3, warmup=5, checkpoint_every=1000)
+    meta = train(model, "splt", dataset.windows(10), cfg, tmp_path / "ckpt",
+                 {"training_seed": 0}, progress=False)
+    history = meta["loss_history"]
+    assert history[-1]["loss"] < 0.7 * history[0]["loss"]
+    assert history[1]["lr"] == pytest.approx(cfg.lr_at(50))           # the lr really used
+    loaded, config, _ = checkpoint.load(tmp_path / "ckpt")
+    assert config["kind"] == "splt" and config["train"]["updates"] == 80
+    obs, act = torch.randn(2, 5, 4) * 5, torch.randn(2, 4, 1)
+    torch.testing.assert_close(plan(model.eval(), obs, act, 5)[2], plan(loaded, obs, act, 5)[2])
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_training_resumes_after_an_interruption(small_dataset, tmp_path, monkeypatch):
+    dataset = load(small_dataset)
+    windows = dataset.windows(10)
+    cfg = TrainConfig(updates=30, batch_size=32, lr=1e-3, checkpoint_every=10)
+    train(tiny_model(dataset), "splt", windows, cfg, tmp_path / "full", {}, progress=False)
+
+    model = tiny_model(dataset)
+    real_loss, calls = model.loss, []
+
+    def flaky(batch):
+        calls.append(1)
+        if len(calls) == 25:
+            raise Interrupt
+        return real_loss(batch)
+
+    monkeypatch.setattr(model, "loss", flaky)
+    with pytest.raises(Interrupt):
+        train(model, "splt", windows, cfg, tmp_path / "resumed", {}, progress=False)
+    assert checkpoint.latest_training_state(tmp_path / "resumed").name == "step-0000020"
+    train(tiny_model(dataset), "splt", windows, cfg, tmp_path / "resumed", {}, progress=False)
+    a, _, _ = checkpoint.load(tmp_path / "full")
+    b, _, _ = checkpoint.load(tmp_path / "resumed")
+    for (name, x), (_, y) in zip(a.state_dict().items(), b.state_dict().items()):
+        torch.testing.assert_close(x, y, msg=name)
+
+
+@pytest.fixture
+def saved_checkpoint(small_dataset, tmp_path):
+    dataset = load(small_dataset)
+    model = tiny_model(dataset).eval()
+    checkpoint.save(tmp_path / "ckpt", model, "splt", {"train": {}},
+                    {"training_seed": 3, "task_id": "brake-or-go-v1",
+                     "dataset": {"id": dataset.dataset_id, "manifest_sha256": dataset.sha256}})
+    return tmp_path / "ckpt"
+
+
+def test_bad_checkpoints_give_clear_errors(saved_checkpoint, tmp_path):
+    broken = tmp_path / "missing"
+    shutil.copytree(saved_checkpoint, broken)
+    (broken / "train_meta.json").unlink()
+    with pytest.raises(checkpoint.CheckpointError, match="train_meta.json: missing"):
+        checkpoint.load(broken)
+    wrong = tmp_path / "wrong"
+    shutil.copytree(saved_checkpoint, wrong)
+    config = json.loads((wrong / "config.json").read_text())
+    config["model"]["n_embd"] = 64
+    config["model"]["n_head"] = 4
+    (wrong / "config.json").write_text(json.dumps(config))
+    with pytest.raises(checkpoint.CheckpointError, match="has shape .* the config gives"):
+        checkpoint.load(wrong)
+    config["model"]["colour"] = "red"
+    (wrong / "config.json").write_text(json.dumps(config))
+    with pytest.raises(checkpoint.CheckpointError, match="unknown model config field 'colour'"):
+        checkpoint.load(wrong)
+
+
+def test_checkpoint_agent_through_the_harness(saved_checkpoint):
+    results = score("brake-or-go-v1", f"{saved_checkpoint}:planner=cvar:0.5", 4, progress=False)
+    assert results["agent"]["source"] == "checkpoint"
+    assert results["agent"]["params"] == {"planner": "cvar:0.5"}
+    assert results["training_seed"] == 3 and results["dataset"]["id"].startswith("brake-or-go")
+    eps = results["episodes"]
+    assert all(e["failure"] is None and e["predicted_return"] is not None for e in eps)
+    assert results["summary"]["optimism_gap"]["mean"] == pytest.approx(
+        np.mean([e["predicted_return"] - e["return"] for e in eps]))
+    with pytest.raises(AgentSpecError, match="planner = 'best' should be one of"):
+        score("brake-or-go-v1", f"{saved_checkpoint}:planner=best", 2, progress=False)
+    with pytest.raises(AgentSpecError, match="unexpected keyword argument 'beam'"):
+        score("brake-or-go-v1", f"{saved_checkpoint}:beam=4", 2, progress=False)
