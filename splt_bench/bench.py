@@ -63,8 +63,9 @@ def _median_ms(fn, repeats: int) -> float:
 
 def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     """SPLT decision latency (32 latent pairs, h 5, history 5), cached against naive recompute,
-    for the ``cpu`` recipe's model (the shipped reference size) and the paper's size; and
-    training throughput of the ``cpu`` recipe's model in fp32 and bf16."""
+    for the ``cpu`` recipe's model (the shipped reference size), the paper's size, and the
+    ``cpu`` model planning 100 episodes in one batch (as when scoring); and training throughput
+    of the ``cpu`` recipe's model in fp32 and bf16."""
     import torch
 
     from splt_bench.models.recipes import RECIPES
@@ -75,10 +76,13 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     obs, act = torch.randn(1, 5, 4) * 10, torch.randn(1, 4, 1)
     figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(), "candidates": 32,
                                "horizon": 5, "history": 5}
-    for prefix, overrides in (("", RECIPES["cpu"][0]), ("paper_", {})):
+    many = (torch.randn(100, 5, 4) * 10, torch.randn(100, 4, 1))     # 100 episodes at once
+    for prefix, overrides, (o, a), n in (("", RECIPES["cpu"][0], (obs, act), repeats),
+                                          ("paper_", {}, (obs, act), repeats),
+                                          ("batch100_", RECIPES["cpu"][0], many, 5)):
         model = SPLT(SPLTConfig(**overrides)).eval()
-        cached = _median_ms(lambda m=model: plan(m, obs, act, 5, cached=True), repeats)
-        naive = _median_ms(lambda m=model: plan(m, obs, act, 5, cached=False), repeats)
+        cached = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=True), n)
+        naive = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=False), n)
         figures.update({f"{prefix}cached_ms": round(cached, 2),
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})

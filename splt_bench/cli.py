@@ -169,11 +169,12 @@ def demo(
     out_dir: Annotated[Path, typer.Option("--out", help="where the demo writes")]
     = Path("splt-bench-demo"),
     steps: Annotated[int, typer.Option(help="toy dataset size")] = 20_000,
+    episodes: Annotated[int, typer.Option(help="evaluation episodes per agent")] = 100,
 ) -> None:
-    """The default job: a small toy dataset, scored built-in agents, a leaderboard table."""
+    """The default job: a toy dataset, scored built-in agents and reference SPLT, a table."""
     from splt_bench.demo import run
 
-    run(out_dir, steps, out)
+    run(out_dir, steps, episodes, out)
 
 
 @app.command()

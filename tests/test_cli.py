@@ -50,7 +50,8 @@ def test_errors_are_one_line_with_exit_code_2(tmp_path):
 
 
 def test_demo(tmp_path):
-    result = invoke("demo", "--out", tmp_path / "demo", "--steps", 1000)
+    result = invoke("demo", "--out", tmp_path / "demo", "--steps", 1000, "--episodes", 10)
     assert result.exit_code == 0, result.output
-    assert "autopilot:z_p=0.4" in result.output and "78.6" in result.output
+    assert "autopilot:z_p=0.4" in result.output and "splt-toy-reference" in result.output
+    assert "| splt |" in result.output and "| splt:planner=max |" in result.output
     assert (tmp_path / "demo" / "leaderboard" / "tables" / "brake-or-go-v1.md").exists()

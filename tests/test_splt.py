@@ -172,3 +172,15 @@ def test_checkpoint_agent_through_the_harness(saved_checkpoint):
         score("brake-or-go-v1", f"{saved_checkpoint}:planner=best", 2, progress=False)
     with pytest.raises(AgentSpecError, match="unexpected keyword argument 'beam'"):
         score("brake-or-go-v1", f"{saved_checkpoint}:beam=4", 2, progress=False)
+
+
+@pytest.mark.slow
+def test_reference_checkpoint_reproduces_the_toy_result():
+    """The committed splt-toy-reference: within 1.0 of IDM(t)'s 78.6 with 100 % success (the
+    paper's 78.5 / 100 %), while the max planner (the paper's ablation) crashes."""
+    results = score("brake-or-go-v1", "splt-toy-reference", 100, progress=False)
+    assert results["summary"]["success_rate"]["mean"] == 100.0
+    assert results["summary"]["return"]["mean"] >= 77.6
+    optimistic = score("brake-or-go-v1", "splt-toy-reference:planner=max", 100, progress=False)
+    assert optimistic["summary"]["success_rate"]["mean"] < 100.0
+    assert optimistic["summary"]["return"]["mean"] < results["summary"]["return"]["mean"]
