@@ -77,9 +77,9 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(), "candidates": 32,
                                "horizon": 5, "history": 5}
     many = (torch.randn(100, 5, 4) * 10, torch.randn(100, 4, 1))     # 100 episodes at once
-    for prefix, overrides, (o, a), n in (("", RECIPES["cpu"][0], (obs, act), repeats),
+    for prefix, overrides, (o, a), n in (("", RECIPES["splt"]["cpu"][0], (obs, act), repeats),
                                           ("paper_", {}, (obs, act), repeats),
-                                          ("batch100_", RECIPES["cpu"][0], many, 5)):
+                                          ("batch100_", RECIPES["splt"]["cpu"][0], many, 5)):
         model = SPLT(SPLTConfig(**overrides)).eval()
         cached = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=True), n)
         naive = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=False), n)
@@ -87,8 +87,8 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})
 
-    model = SPLT(SPLTConfig(**RECIPES["cpu"][0]))
-    batch_size = RECIPES["cpu"][1].batch_size
+    model = SPLT(SPLTConfig(**RECIPES["splt"]["cpu"][0]))
+    batch_size = RECIPES["splt"]["cpu"][1].batch_size
     batch = {"observations": torch.randn(batch_size, 10, 4),
              "actions": torch.randn(batch_size, 10, 1),
              "next_observations": torch.randn(batch_size, 10, 4),

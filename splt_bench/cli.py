@@ -18,6 +18,8 @@ app = typer.Typer(help="splt-bench: offline RL benchmarks for stochastic driving
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
 bench_app = typer.Typer(help="Throughput benchmarks (figures and ratios).", no_args_is_help=True)
 app.add_typer(bench_app, name="bench")
+tune_app = typer.Typer(help="Hyperparameter choices on the tuning seeds.", no_args_is_help=True)
+app.add_typer(tune_app, name="tune")
 # Piped output gets wide lines rather than wrapped tables.
 out = Console(width=None if sys.stdout.isatty() else 160, soft_wrap=True)
 err = Console(stderr=True, soft_wrap=True)
@@ -180,7 +182,7 @@ def demo(
 @app.command()
 @_errors
 def train(
-    model: Annotated[str, typer.Argument(help="model kind: splt")],
+    model: Annotated[str, typer.Argument(help="model kind: splt, bc, dt or iql")],
     dataset: Annotated[Path, typer.Option(help="dataset folder")],
     out_dir: Annotated[Path, typer.Option("--out", help="checkpoint folder")],
     seed: Annotated[int, typer.Option(help="training seed")] = 0,
@@ -198,6 +200,37 @@ def train(
     logs = meta["final_logs"]
     out.print(f"{model} trained for {meta['updates']} updates ({meta['train_wall_s_this_run']} s"
               f" this run); final loss {logs['loss']:.4f}; checkpoint in {out_dir}")
+
+
+@tune_app.command("dt-target")
+@_errors
+def tune_dt_target(
+    agent: Annotated[str, typer.Option(help="a DT checkpoint folder")],
+    task: Annotated[str, typer.Option(help="task id")] = "brake-or-go-v1",
+    fractions: Annotated[str, typer.Option(help="comma list of fractions of the max return")]
+    = "0.8,0.81,0.82,0.83,0.84,0.85,0.86,0.87,0.88,0.89,0.9,1.0",
+    episodes: Annotated[int, typer.Option(help="tuning episodes per fraction")] = 100,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write the table here")]
+    = None,
+) -> None:
+    """Pick DT(t)'s return target (a fraction of the dataset max) on the tuning seeds."""
+    from splt_bench.harness.tune import tune_dt_target as run
+
+    try:
+        grid = tuple(float(f) for f in fractions.split(","))
+    except ValueError:
+        raise SpltBenchError(f"--fractions = {fractions!r} should be a comma list") from None
+    report = run(task, agent, grid, episodes)
+    table = Table("fraction", "target return", "return", "success %",
+                  title=f"DT target on {episodes} tuning seeds of {task}")
+    for row in report["rows"]:
+        table.add_row(f"{row['fraction']:g}", f"{row['target_return']:.1f}",
+                      f"{row['return']:.1f}", f"{row['success_rate']:.0f}")
+    out.print(table)
+    out.print(f"best fraction: {report['best_fraction']:g} (use --agent {agent}:target="
+              f"{report['best_fraction']:g})")
+    if json_file is not None:
+        json_file.write_text(json.dumps(report, indent=2) + "\n")
 
 
 @bench_app.command("generate")

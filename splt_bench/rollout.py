@@ -98,6 +98,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             rew_buf = np.zeros((n, t_max), np.float32)
             ev_buf: dict[str, np.ndarray] = {}
             obs_buf[:, 0] = obs
+        observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
         for t in range(t_max):
             if not live.any():
                 break
@@ -127,6 +128,8 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             clipped += live & outside
             actions = np.clip(actions, low, high)
             step = vec.step(actions)
+            if observe is not None:
+                observe(step.reward, live.copy())
             for slot, reason in step.failures.items():
                 if live[slot]:
                     failure[slot], live[slot] = f"{reason} at step {t}", False

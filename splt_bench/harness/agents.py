@@ -41,6 +41,9 @@ class BatchAction:
 
 
 class BatchAgent(Protocol):
+    """Acts for many episodes at once. May also define ``observe_batch(rewards, live)``, which
+    the runner calls after every step with the rewards of the step."""
+
     batched: bool   # True
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> dict[int, str] | None: ...

@@ -82,6 +82,9 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
     groups: dict[str, dict[str, list[dict[str, Any]]]] = defaultdict(lambda: defaultdict(list))
     for path in files:
         results = load_results(path)
+        if results.get("seed_split", "eval") != "eval":
+            raise ResultsError(f"{path}: scored on '{results['seed_split']}' seeds; leaderboard "
+                               "tables use evaluation seeds only")
         groups[results["task"]["id"]][results["agent"]["label"]].append(results)
     tables = {}
     for task, by_label in sorted(groups.items()):

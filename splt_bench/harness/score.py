@@ -22,10 +22,13 @@ from splt_bench.tasks.spec import TaskSpec
 DEFAULT_EPISODES = 100
 
 
-def eval_seeds(spec: TaskSpec, episodes: int | None = None,
-               seed_slice: str | None = None) -> list[int]:
-    """The first ``episodes`` evaluation seeds, or the slice ``A:B`` of the evaluation range."""
-    rng = spec.eval_seeds
+def eval_seeds(spec: TaskSpec, episodes: int | None = None, seed_slice: str | None = None,
+               split: str = "eval") -> list[int]:
+    """The first ``episodes`` seeds of a split (``eval``, or ``tune`` for choosing
+    hyperparameters), or the slice ``A:B`` of that range."""
+    if split not in spec.seeds:
+        raise SpltBenchError(f"{spec.id} has no '{split}' seed range")
+    rng = spec.seeds[split]
     if seed_slice is not None:
         if episodes is not None:
             raise SpltBenchError("give --episodes or --eval-seeds, not both")
@@ -35,7 +38,7 @@ def eval_seeds(spec: TaskSpec, episodes: int | None = None,
         except ValueError:
             raise SpltBenchError(f"--eval-seeds = {seed_slice!r} should be A:B") from None
         if not sep or not rng.start <= a < b <= rng.stop:
-            raise SpltBenchError(f"--eval-seeds = {seed_slice!r} is not inside the evaluation "
+            raise SpltBenchError(f"--eval-seeds = {seed_slice!r} is not inside the {split} "
                                  f"seeds {rng} of {spec.id}")
         return list(range(a, b))
     n = DEFAULT_EPISODES if episodes is None else episodes
@@ -46,10 +49,11 @@ def eval_seeds(spec: TaskSpec, episodes: int | None = None,
 
 def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
           seed_slice: str | None = None, out: Path | None = None, batch_size: int = 256,
-          step_timeout: float | None = 30.0, progress: bool = True) -> dict[str, Any]:
+          step_timeout: float | None = 30.0, progress: bool = True,
+          split: str = "eval") -> dict[str, Any]:
     """Score an agent; returns the results dict (also written to ``out`` when given)."""
     spec = get_spec(task_id)
-    seeds = eval_seeds(spec, episodes, seed_slice)
+    seeds = eval_seeds(spec, episodes, seed_slice, split)
     loaded = agent if isinstance(agent, LoadedAgent) else load_agent(agent, spec, step_timeout)
     started = time.perf_counter()
     with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
@@ -67,6 +71,7 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
         "dataset": loaded.dataset,
         "training_seed": loaded.training_seed,
         "eval_seeds": seeds,
+        "seed_split": split,
         "scoring_version": SCORING_VERSION,
         "libraries": library_versions(),
         "wall_time_s": round(wall, 3),

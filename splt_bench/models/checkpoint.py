@@ -34,9 +34,14 @@ class CheckpointError(SpltBenchError):
 
 def model_kinds() -> dict[str, tuple[type, type]]:
     """kind -> (model class, config dataclass)."""
+    from splt_bench.models.bc import BC, BCConfig
+    from splt_bench.models.dt import DT, DTConfig
+    from splt_bench.models.iql import IQL, IQLConfig
     from splt_bench.models.splt import SPLT, SPLTConfig
+    from splt_bench.models.tt import TT, TTConfig
 
-    return {"splt": (SPLT, SPLTConfig)}
+    return {"splt": (SPLT, SPLTConfig), "bc": (BC, BCConfig), "dt": (DT, DTConfig),
+            "tt": (TT, TTConfig), "iql": (IQL, IQLConfig)}
 
 
 def _state(model: torch.nn.Module) -> dict[str, torch.Tensor]:

@@ -24,9 +24,9 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from splt_bench.data.reader import DatasetStats
-from splt_bench.models.gpt import GPT, GPTConfig, KVCache, init_weights
-from splt_bench.models.latents import LatentEmbedding, kl_to_uniform_bits, sample_straight_through
+from splt_bench.models.gpt import GPT, GPTConfig, init_weights
+from splt_bench.models.latents import kl_to_uniform_bits, sample_straight_through
+from splt_bench.models.sequence import Normaliser, StepDecoder, masked_mse
 from splt_bench.models.tokens import StepTokens
 
 
@@ -66,29 +66,6 @@ TASK_DEFAULTS = {
 }
 
 
-class Normaliser(nn.Module):
-    """Dataset statistics as buffers, so they travel inside the checkpoint."""
-
-    def __init__(self, obs_dim: int, act_dim: int) -> None:
-        super().__init__()
-        for name, dim in (("obs", obs_dim), ("act", act_dim), ("delta", obs_dim),
-                          ("reward", 1), ("value", 1)):
-            self.register_buffer(f"{name}_mean", torch.zeros(dim))
-            self.register_buffer(f"{name}_std", torch.ones(dim))
-
-    def set(self, stats: DatasetStats) -> None:
-        for name in ("obs", "act", "delta", "reward", "value"):
-            for kind in ("mean", "std"):
-                value = torch.as_tensor(getattr(stats, f"{name}_{kind}"), dtype=torch.float32)
-                getattr(self, f"{name}_{kind}").copy_(value.reshape(-1))
-
-    def norm(self, name: str, x: torch.Tensor) -> torch.Tensor:
-        return (x - getattr(self, f"{name}_mean")) / getattr(self, f"{name}_std")
-
-    def denorm(self, name: str, x: torch.Tensor) -> torch.Tensor:
-        return x * getattr(self, f"{name}_std") + getattr(self, f"{name}_mean")
-
-
 class Encoder(nn.Module):
     """q(z | trajectory): full attention, masked mean over tokens, MLP to (n, c) logits."""
 
@@ -109,26 +86,6 @@ class Encoder(nn.Module):
         return self.head(pooled).view(-1, self.n, self.c)
 
 
-class Decoder(nn.Module):
-    """A causal stack whose every token gets the latent embedding; heads read chosen tokens."""
-
-    def __init__(self, cfg: SPLTConfig, n_latent: int, heads: dict[str, int]) -> None:
-        super().__init__()
-        self.tokens = StepTokens(cfg.obs_dim, cfg.act_dim, cfg.n_embd, cfg.block_size)
-        self.latent = LatentEmbedding(n_latent, cfg.c, cfg.n_embd)
-        self.gpt = GPT(cfg.gpt())
-        self.heads = nn.ModuleDict({k: nn.Linear(cfg.n_embd, d) for k, d in heads.items()})
-
-    def hidden(self, x: torch.Tensor, start: int, z_emb: torch.Tensor,
-               cache: KVCache | None = None) -> torch.Tensor:
-        """Token embeddings (B, T, E) at positions start.. -> hidden states (B, T, E)."""
-        x = x + self.tokens.positions(start, x.shape[1]) + z_emb[:, None]
-        return self.gpt(x, causal=True, cache=cache)
-
-    def read(self, h: torch.Tensor) -> dict[str, torch.Tensor]:
-        return {k: head(h) for k, head in self.heads.items()}
-
-
 class SPLT(nn.Module):
     def __init__(self, cfg: SPLTConfig) -> None:
         super().__init__()
@@ -136,8 +93,8 @@ class SPLT(nn.Module):
         self.norm = Normaliser(cfg.obs_dim, cfg.act_dim)
         self.world_encoder = Encoder(cfg, cfg.n_w)
         self.policy_encoder = Encoder(cfg, cfg.n_pi)
-        self.policy_decoder = Decoder(cfg, cfg.n_pi, {"action": cfg.act_dim})
-        self.world_decoder = Decoder(cfg, cfg.n_w, {"delta": cfg.obs_dim, "reward": 1,
+        self.policy_decoder = StepDecoder(cfg, cfg.n_pi, {"action": cfg.act_dim})
+        self.world_decoder = StepDecoder(cfg, cfg.n_w, {"delta": cfg.obs_dim, "reward": 1,
                                                     "value": 1})
         self.apply(init_weights)
 
@@ -159,8 +116,7 @@ class SPLT(nn.Module):
         z_w, z_pi = sample_straight_through(logits_w), sample_straight_through(logits_pi)
 
         def mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-            per_step = ((pred.float() - target) ** 2).sum(-1)          # (B, K)
-            return (per_step * mask).sum() / mask.sum()
+            return masked_mse(pred, target, mask)
 
         tokens_pi = self.policy_decoder.tokens.interleave(obs, act)
         h_pi = self.policy_decoder.hidden(tokens_pi, 0, self.policy_decoder.latent(z_pi))

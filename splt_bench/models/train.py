@@ -95,6 +95,8 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
         loss.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
         optimiser.step()
+        if hasattr(model, "after_update"):       # e.g. IQL's soft target update
+            model.after_update()
         logs["lr"] = lr
         if update % 50 == 0 or update == cfg.updates - 1:
             history.append({"update": update, **logs})

@@ -93,3 +93,6 @@ def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
     policy = IDMPolicy(noise=p["action_noise"], crash_distance=spec.params["crash_distance"])
     policy.configure(z_p, noise_rngs, spec.max_steps)
     return policy, [{"oracle": "idm", "z_p": float(z)} for z in z_p]
+
+# The best controller of the data distribution (the paper's IDM(t)): DT(e)'s reference.
+EXPERT = {"z_p": 0.4}

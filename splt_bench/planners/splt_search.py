@@ -22,7 +22,8 @@ import torch
 
 from splt_bench.harness.agents import BatchAction
 from splt_bench.models.latents import enumerate_latents, pair_indices
-from splt_bench.models.splt import SPLT, Decoder
+from splt_bench.models.sequence import StepDecoder
+from splt_bench.models.splt import SPLT
 from splt_bench.tasks.spec import TaskSpec
 
 AGGREGATIONS = ("min", "max", "mean", "cvar:<alpha>")
@@ -62,7 +63,7 @@ class _Stream:
     it once per distinct latent and then repeats the cache rows to all candidates.
     """
 
-    def __init__(self, decoder: Decoder, z_emb: torch.Tensor, cached: bool) -> None:
+    def __init__(self, decoder: StepDecoder, z_emb: torch.Tensor, cached: bool) -> None:
         self.decoder, self.z_emb, self.cached = decoder, z_emb, cached
         self.cache = decoder.gpt.new_cache() if cached else None
         self.pending: list[torch.Tensor] = []
@@ -98,7 +99,7 @@ class _Stream:
         return self.decoder.read(h[:, -1])
 
 
-def _context(decoder: Decoder, obs_n: torch.Tensor, act_n: torch.Tensor) -> torch.Tensor:
+def _context(decoder: StepDecoder, obs_n: torch.Tensor, act_n: torch.Tensor) -> torch.Tensor:
     """Tokens o_0, a_0, ..., o_{k-1} of one decoder: (B, 2k - 1, E)."""
     t = decoder.tokens
     parts = [t.interleave(obs_n[:, :-1], act_n)] if obs_n.shape[1] > 1 else []

@@ -1,0 +1,69 @@
+"""Behaviour cloning with a Transformer over the (o, a) history (the paper's BC baseline).
+
+The same two-token-per-step decoder as SPLT's policy decoder, without a latent, trained on the
+action loss only; the action is read at the last observation token. Context 5 at test time,
+training windows of 10 steps (reference: ``bc_train`` config, baselines.md section 1).
+
+Difference from the reference code, documented: the action head is linear in normalised units
+(the reference squashes it with tanh, which cannot reach actions more than one std from the mean).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+from splt_bench.models.gpt import GPTConfig, init_weights
+from splt_bench.models.sequence import Normaliser, StepDecoder, masked_mse
+
+
+@dataclass
+class BCConfig:
+    obs_dim: int = 4
+    act_dim: int = 1
+    n_layer: int = 4
+    n_head: int = 8
+    n_embd: int = 128
+    dropout: float = 0.1
+    window: int = 10
+    history: int = 5
+    gamma: float = 1.0         # only used for the dataset statistics
+
+    @property
+    def block_size(self) -> int:
+        return 2 * max(self.window, self.history)
+
+    def gpt(self) -> GPTConfig:
+        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
+
+
+class BC(nn.Module):
+    def __init__(self, cfg: BCConfig) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim, ("obs", "act"))
+        self.policy = StepDecoder(cfg, 0, {"action": cfg.act_dim})
+        self.apply(init_weights)
+
+    def config_dict(self) -> dict:
+        return asdict(self.cfg)
+
+    def loss(self, batch: dict[str, torch.Tensor]) -> tuple[torch.Tensor, dict[str, float]]:
+        mask = batch["mask"]
+        obs = self.norm.norm("obs", batch["observations"]) * mask[..., None]
+        act = self.norm.norm("act", batch["actions"]) * mask[..., None]
+        h = self.policy.hidden(self.policy.tokens.interleave(obs, act), 0)
+        loss = masked_mse(self.policy.read(h[:, 0::2])["action"], act, mask)
+        return loss, {"loss": loss.item()}
+
+    @torch.inference_mode()
+    def act(self, context: dict[str, torch.Tensor]) -> torch.Tensor:
+        """Raw actions (N, act_dim) from contexts obs (N, k, D) and act (N, k - 1, A)."""
+        obs = self.norm.norm("obs", context["observations"])
+        act = self.norm.norm("act", context["actions"])
+        t = self.policy.tokens
+        tokens = torch.cat([t.interleave(obs[:, :-1], act), t.embed_obs(obs[:, -1:])], dim=1)
+        return self.norm.denorm("act", self.policy.read(self.policy.hidden(tokens, 0)[:, -1])[
+            "action"])

@@ -1,0 +1,186 @@
+"""Trajectory Transformer beam search (Janner et al. 2021; TT's ``beam_plan``).
+
+Per decision: the context (the last ``history`` transitions, whose value tokens are a
+placeholder at the top bin as in TT, and the current observation) is repeated ``beam_width``
+times; for each of h steps the beam is expanded ``n_expand`` times, action tokens are sampled
+with filtering (``cdf_act``: drop the least likely tokens holding that much mass; ``k_act``:
+keep the top k), reward and value tokens are sampled and their expectations scored as
+``sum gamma^k r_k + gamma^(t+1) V_t``, the best ``beam_width`` sequences are kept, and the next
+observation is decoded greedily (``k_obs = 1``). The first action of the best sequence is
+executed. Defaults are TT's (beam 128, n_expand 2, cdf_act 0.6) with the SPLT paper's horizon 5;
+``aggressive=true`` is the paper's TT(a): no cdf filter, k_act 20. Decoding reuses a KV cache
+whose rows follow the beam.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from splt_bench.harness.agents import BatchAction
+from splt_bench.models.tt import TT
+from splt_bench.tasks.spec import TaskSpec
+
+
+@dataclass
+class BeamConfig:
+    beam_width: int = 128
+    n_expand: int = 2
+    horizon: int = 5
+    cdf_act: float | None = 0.6
+    k_act: int | None = None
+    k_obs: int = 1
+
+
+AGGRESSIVE = dict(cdf_act=None, k_act=20)
+
+
+def filter_logits(logits: torch.Tensor, cdf: float | None = None, k: int | None = None
+                  ) -> torch.Tensor:
+    """TT's filters: keep the top ``k``; drop the least likely tokens holding ``cdf`` mass."""
+    out = logits.clone()
+    if k is not None:
+        kth = logits.topk(k, dim=-1).values[..., -1:]
+        out[logits < kth] = -1e9
+    if cdf is not None:
+        probs = out.softmax(-1)
+        sorted_probs = probs.sort(dim=-1).values
+        below = sorted_probs.cumsum(-1) < cdf
+        # the largest probability whose ascending cumulative mass is still below cdf
+        threshold = torch.where(below, sorted_probs, torch.zeros_like(sorted_probs)).amax(-1)
+        out[probs <= threshold[..., None]] = -1e9
+    return out
+
+
+class _Decoder:
+    """Token-by-token sampling with a KV cache over a batch of sequences."""
+
+    def __init__(self, model: TT, generator: torch.Generator) -> None:
+        self.model, self.gen = model, generator
+        self.cache = model.gpt.new_cache()
+        self.length = 0
+        self.next_logits: torch.Tensor | None = None
+
+    def feed(self, tokens: torch.Tensor) -> None:                     # (B, T)
+        logits = self.model.logits(tokens, self.length, self.cache)
+        self.length += tokens.shape[1]
+        self.next_logits = logits[:, -1]
+
+    def select(self, rows: torch.Tensor) -> None:
+        self.cache.select(rows)
+        self.next_logits = self.next_logits[rows]
+
+    def sample(self, dim: int, cdf: float | None = None, k: int | None = None,
+               greedy: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
+        """Sample the next token (dimension ``dim``); returns (bins (B,), probs (B, n_bins))."""
+        logits = filter_logits(self.next_logits.float(), cdf, k)
+        probs = logits.softmax(-1)
+        bins = probs.argmax(-1) if greedy else torch.multinomial(probs, 1, generator=self.gen)[
+            :, 0]
+        self.feed((bins + dim * self.model.cfg.n_bins)[:, None])
+        return bins, probs
+
+
+@torch.inference_mode()
+def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
+              generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor]:
+    """Context token ids (N, L) -> (first action bins (N, act_dim), best beam value (N,))."""
+    mc = model.cfg
+    n = context.shape[0]
+    obs_dims = range(mc.obs_dim)
+    act_dims = range(mc.obs_dim, mc.obs_dim + mc.act_dim)
+    r_dim, v_dim = mc.obs_dim + mc.act_dim, mc.obs_dim + mc.act_dim + 1
+    dec = _Decoder(model, generator)
+    dec.feed(context)
+    width = 1
+    rewards = torch.zeros(n, horizon + 1)
+    first = torch.zeros(n, mc.act_dim, dtype=torch.long)
+    discounts = mc.gamma ** torch.arange(horizon + 1, dtype=torch.float32)
+    values = torch.zeros(n)
+    for t in range(horizon):
+        expand = (cfg.beam_width if t == 0 else 1) * cfg.n_expand
+        rows = torch.arange(n * width).repeat_interleave(expand)      # episode-major
+        dec.select(rows)
+        rewards, first = rewards[rows], first[rows]
+        actions = torch.stack([dec.sample(dim, cfg.cdf_act, cfg.k_act)[0] for dim in act_dims],
+                              dim=1)
+        if t == 0:
+            first = actions
+        _, r_probs = dec.sample(r_dim)
+        _, v_probs = dec.sample(v_dim)
+        rewards = rewards.clone()
+        rewards[:, t] = model.discretiser.expectation(r_probs, r_dim)
+        rewards[:, t + 1] = model.discretiser.expectation(v_probs, v_dim)
+        scores = (rewards[:, :t + 2] * discounts[:t + 2]).sum(-1).view(n, -1)
+        width = min(cfg.beam_width, scores.shape[1])
+        values, keep = scores.topk(width, dim=1)                        # (N, width)
+        keep = (keep + torch.arange(n)[:, None] * scores.shape[1]).flatten()
+        dec.select(keep)
+        rewards, first = rewards[keep], first[keep]
+        if t < horizon - 1:
+            for dim in obs_dims:
+                dec.sample(dim, k=cfg.k_obs, greedy=cfg.k_obs == 1)
+    best = first.view(n, width, -1)[:, 0]                               # topk is sorted
+    return best, values[:, 0]
+
+
+class TTAgent:
+    """A batched agent that replans with :func:`beam_plan` at every step."""
+
+    batched = True
+
+    def __init__(self, model: TT, aggressive: bool = False, beam_width: int = 128,
+                 n_expand: int = 2, horizon: int = 5, history: int | None = None) -> None:
+        extra = AGGRESSIVE if aggressive else {}
+        self.model = model
+        self.cfg = BeamConfig(beam_width=beam_width, n_expand=n_expand, horizon=horizon,
+                              **extra)
+        self.history = history or model.cfg.history
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        from splt_bench.tasks.registry import make_vec
+
+        space = make_vec(task.id, 1).action_space
+        self.low, self.high, self.max_steps = space.low, space.high, task.max_steps
+        self.generator = torch.Generator().manual_seed(int(seeds[0]) if len(seeds) else 0)
+        self.steps: list[list[np.ndarray]] = [[] for _ in seeds]   # raw transitions
+        self.obs: list[np.ndarray | None] = [None for _ in seeds]
+        self.last_action: list[np.ndarray | None] = [None for _ in seeds]
+
+    def observe_batch(self, rewards: np.ndarray, live: np.ndarray) -> None:
+        top = float(self.model.discretiser.edges[-1, -1])               # value placeholder
+        for slot in np.flatnonzero(live):
+            self.steps[slot].append(np.concatenate([self.obs[slot], self.last_action[slot],
+                                                    [rewards[slot], top]]).astype(np.float32))
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
+        mc = self.model.cfg
+        n = len(self.steps)
+        actions = np.zeros((n, mc.act_dim), np.float32)
+        predicted = np.full(n, np.nan)
+        slots = np.flatnonzero(live)
+        for t in sorted({len(self.steps[s]) for s in slots}):
+            group = [s for s in slots if len(self.steps[s]) == t]
+            k = min(self.history, t)
+            past = torch.as_tensor(np.stack([np.reshape(self.steps[s][t - k:t],
+                                                        (k, mc.transition_dim))
+                                             for s in group]))
+            now = torch.as_tensor(np.stack([observations[s] for s in group]).astype(np.float32))
+            tokens = self.model.tokenize(past) if k else torch.zeros(len(group), 0, dtype=int)
+            obs_bins = self.model.discretiser.encode(
+                torch.cat([now, torch.zeros(len(group), mc.transition_dim - mc.obs_dim)], 1)
+            )[:, :mc.obs_dim] + torch.arange(mc.obs_dim) * mc.n_bins
+            context = torch.cat([tokens, obs_bins], dim=1)
+            h = min(self.cfg.horizon, self.max_steps - t)
+            bins, value = beam_plan(self.model, context, h, self.cfg, self.generator)
+            dims = torch.arange(mc.obs_dim, mc.obs_dim + mc.act_dim).expand_as(bins)
+            raw = self.model.discretiser.decode(bins, dims).numpy()
+            actions[group] = np.clip(raw, self.low, self.high)
+            predicted[group] = value.numpy()
+        for slot in slots:
+            self.obs[slot] = np.asarray(observations[slot], np.float32)
+            self.last_action[slot] = actions[slot]
+        return BatchAction(actions, predicted)

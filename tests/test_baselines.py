@@ -1,0 +1,97 @@
+import dataclasses
+
+import pytest
+import torch
+
+from splt_bench.data import load
+from splt_bench.harness.loader import load_agent
+from splt_bench.harness.score import score
+from splt_bench.models import checkpoint
+from splt_bench.models.agents import dt_target, expert_return
+from splt_bench.models.iql import expectile_loss
+from splt_bench.models.recipes import model_config
+from splt_bench.models.train import TrainConfig, train
+
+TINY = {"bc": dict(n_layer=1, n_head=2, n_embd=32), "dt": dict(n_layer=1, n_head=2, n_embd=32),
+        "iql": dict(hidden=32, layers=2), "splt": dict(n_layer=1, n_head=2, n_embd=32),
+        "tt": dict(n_layer=1, n_head=2, n_embd=32, n_bins=20)}
+
+
+def tiny(kind, dataset):
+    torch.manual_seed(0)
+    cfg = model_config(kind, dataset.task_id, 4, 1, TINY[kind])
+    model = checkpoint.build(kind, dataclasses.asdict(cfg), kind)
+    if kind == "tt":
+        model.fit_discretiser(dataset.windows(cfg.window, cfg.gamma))
+    else:
+        model.norm.set(dataset.stats(cfg.gamma))
+    return model, cfg
+
+
+@pytest.fixture(scope="module")
+def checkpoints(small_dataset, tmp_path_factory):
+    """A briefly trained tiny checkpoint of every model kind."""
+    dataset = load(small_dataset)
+    root = tmp_path_factory.mktemp("ckpts")
+    made = {}
+    for kind in TINY:
+        model, cfg = tiny(kind, dataset)
+        meta = {"task_id": dataset.task_id, "training_seed": 0, "dataset_max_return": 99.0,
+                "dataset": {"id": dataset.dataset_id, "manifest_sha256": dataset.sha256}}
+        made[kind] = (train(model, kind, dataset.windows(cfg.window, cfg.gamma),
+                            TrainConfig(updates=60, batch_size=64, lr=3e-3, warmup=5,
+                                        checkpoint_every=1000), root / kind, meta,
+                            progress=False), root / kind)
+    return made
+
+
+@pytest.mark.parametrize("kind", ["bc", "dt", "tt", "iql"])
+def test_short_training_lowers_the_loss(checkpoints, kind):
+    history = checkpoints[kind][0]["loss_history"]
+    assert history[-1]["loss"] < history[0]["loss"]
+
+
+def test_iql_expectile_loss_closed_form():
+    diff = torch.tensor([-1.0, 2.0])
+    assert expectile_loss(diff, 0.7).item() == pytest.approx((0.3 * 1 + 0.7 * 4) / 2)
+    assert expectile_loss(diff, 0.5).item() == pytest.approx(0.5 * (1 + 4) / 2)
+
+
+def test_dt_target_modes(toy_spec):
+    meta = {"dataset_max_return": 99.5}
+    assert dt_target("max", meta, toy_spec)[0] == 99.5
+    assert dt_target(0.85, meta, toy_spec)[0] == pytest.approx(0.85 * 99.5)
+    expert, rule = dt_target("expert", meta, toy_spec)
+    assert "best data controller" in rule
+    tuned = score("brake-or-go-v1", "autopilot:z_p=0.4", 100, split="tune", progress=False)
+    assert expert == pytest.approx(tuned["summary"]["return"]["mean"])
+    assert expert == expert_return("brake-or-go-v1")
+    assert tuned["eval_seeds"] == list(range(1000, 1100))            # tuning, not eval, seeds
+    with pytest.raises(ValueError, match="target = 'best' should be"):
+        dt_target("best", meta, toy_spec)
+
+
+def test_dt_reports_its_target_and_follows_the_rewards(checkpoints):
+    folder = checkpoints["dt"][1]
+    results = score("brake-or-go-v1", f"{folder}:target=0.5", 3, progress=False)
+    assert results["agent"]["config"]["agent"]["target_return"] == pytest.approx(49.5)
+    assert all(e["predicted_return"] == pytest.approx(49.5) for e in results["episodes"])
+
+
+AGENTS = ["autopilot", "autopilot:z_p=0.4:noise=0.1", "random", "constant:action=-0.5",
+          "splt", "splt:planner=mean", "bc", "dt", "dt:target=expert", "iql",
+          "tt:beam_width=8", "tt:aggressive=true:beam_width=8:horizon=2"]
+
+
+@pytest.mark.parametrize("spec", AGENTS)
+def test_every_agent_type_loads_acts_in_space_and_survives_reset(checkpoints, toy_spec, spec):
+    kind, _, options = spec.partition(":")
+    if kind in checkpoints:
+        spec = str(checkpoints[kind][1]) + (f":{options}" if options else "")
+    loaded = load_agent(spec, toy_spec)
+    first = score("brake-or-go-v1", loaded, 4, progress=False)
+    again = score("brake-or-go-v1", loaded, 4, progress=False)        # same agent, new reset
+    for results in (first, again):
+        assert all(e["failure"] is None for e in results["episodes"])
+        assert results["summary"]["clipped_actions"] == 0             # inside the action space
+    assert [e["return"] for e in first["episodes"]] == [e["return"] for e in again["episodes"]]

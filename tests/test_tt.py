@@ -1,0 +1,66 @@
+import torch
+
+from splt_bench.models.tt import TT, TTConfig
+from splt_bench.planners.tt_beam import BeamConfig, beam_plan, filter_logits
+
+CFG = TTConfig(n_layer=1, n_head=2, n_embd=16, n_bins=10)
+
+
+def test_discretiser_round_trip(rng):
+    model = TT(CFG)
+    data = rng.normal(size=(5000, CFG.transition_dim)) * [1, 5, 10, 0.1, 1, 2, 50]
+    model.discretiser.fit(data)
+    x = torch.as_tensor(data[:200], dtype=torch.float32)
+    bins = model.discretiser.encode(x)
+    assert bins.min() >= 0 and bins.max() < CFG.n_bins
+    decoded = model.discretiser.decode(bins)
+    width = (model.discretiser.edges[:, 1:] - model.discretiser.edges[:, :-1])
+    lower = model.discretiser.edges[torch.arange(7), bins]
+    assert torch.all(decoded >= lower - 1e-5)
+    assert torch.all(decoded - lower <= width[torch.arange(7), bins] / 2 + 1e-5)
+    assert torch.equal(model.discretiser.encode(decoded), bins)      # midpoints re-encode
+    counts = torch.bincount(bins[:, 0], minlength=CFG.n_bins)
+    assert counts.min() > 0                                           # quantile bins all used
+
+
+def test_filters():
+    logits = torch.tensor([[0.1, 0.2, 0.3, 0.4]]).log()
+    kept = filter_logits(logits, cdf=0.6) > -1e8
+    assert kept.tolist() == [[False, False, True, True]]              # 0.1 + 0.2 < 0.6 dropped
+    assert (filter_logits(logits, k=1) > -1e8).tolist() == [[False, False, False, True]]
+
+
+class RewardIsTheAction(TT):
+    """Hand-made model: actions are bins 2 or 7 with equal odds, the reward is the action's bin,
+    value and observations are bin 0. The token history rides in the KV cache (so it follows
+    the beam's row selections)."""
+
+    def logits(self, tokens, start, cache=None):
+        n, d = self.cfg.n_bins, self.cfg.transition_dim
+        history = tokens.float()[:, None, :, None]
+        if cache.k[0] is not None:
+            history = torch.cat([cache.k[0], history], dim=2)
+        cache.k[0] = cache.v[0] = history
+        seq = history[:, 0, :, 0].long()
+        b, t = tokens.shape
+        out = torch.full((b, t, n), -1e9)
+        next_dim = (start + t) % d
+        if next_dim == self.cfg.obs_dim:                              # an action token is next
+            out[:, -1, [2, 7]] = 0.0
+        elif next_dim == self.cfg.obs_dim + 1:                        # reward: the action's bin
+            out[torch.arange(b), -1, seq[:, -1] % n] = 0.0
+        else:
+            out[:, -1, 0] = 0.0
+        return out
+
+
+def test_beam_search_finds_the_best_action():
+    model = RewardIsTheAction(CFG)
+    model.discretiser.edges.copy_(torch.arange(11.0).expand(7, 11))  # bin i decodes to i + .5
+    context = torch.zeros(3, CFG.obs_dim, dtype=torch.long) + torch.arange(4) * CFG.n_bins
+    cfg = BeamConfig(beam_width=8, n_expand=2, horizon=3, cdf_act=None)
+    best, value = beam_plan(model, context, 3, cfg, torch.Generator().manual_seed(0))
+    assert best.tolist() == [[7]] * 3
+    gamma = CFG.gamma
+    expected = sum(gamma ** k * 7.5 for k in range(3)) + gamma ** 3 * 0.5
+    assert torch.allclose(value, torch.full((3,), expected))
