@@ -38,7 +38,8 @@ def eval_seeds(spec: TaskSpec, episodes: int | None = None, seed_slice: str | No
         except ValueError:
             raise SpltBenchError(f"--eval-seeds = {seed_slice!r} should be A:B") from None
         if not sep or not rng.start <= a < b <= rng.stop:
-            raise SpltBenchError(f"--eval-seeds = {seed_slice!r} is not inside the {split} "
+            name = {"eval": "evaluation", "tune": "tuning"}.get(split, split)
+            raise SpltBenchError(f"--eval-seeds = {seed_slice!r} is not inside the {name} "
                                  f"seeds {rng} of {spec.id}")
         return list(range(a, b))
     n = DEFAULT_EPISODES if episodes is None else episodes

@@ -16,28 +16,17 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from splt_bench.models.gpt import GPT, GPTConfig, init_weights
+from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
 from splt_bench.models.sequence import Normaliser, masked_mse
 
 
 @dataclass
-class DTConfig:
-    obs_dim: int = 4
-    act_dim: int = 1
-    n_layer: int = 4
-    n_head: int = 8
-    n_embd: int = 128
-    dropout: float = 0.1
-    window: int = 10
-    history: int = 5
+class DTConfig(SequenceModelConfig):
     gamma: float = 1.0         # return-to-go discount
 
     @property
     def block_size(self) -> int:
         return 3 * max(self.window, self.history)
-
-    def gpt(self) -> GPTConfig:
-        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
 
 
 class DT(nn.Module):

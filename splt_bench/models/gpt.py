@@ -23,6 +23,27 @@ class GPTConfig:
     block_size: int = 20      # tokens the positional embedding covers
 
 
+@dataclass
+class SequenceModelConfig:
+    """Fields every sequence model shares; subclasses define ``block_size``."""
+
+    obs_dim: int = 4
+    act_dim: int = 1
+    n_layer: int = 4           # the SPLT sizes for every Transformer (baselines.md section 0)
+    n_head: int = 8
+    n_embd: int = 128
+    dropout: float = 0.1
+    window: int = 10           # training window, steps
+    history: int = 5           # context at test time, steps
+
+    @property
+    def block_size(self) -> int:
+        raise NotImplementedError
+
+    def gpt(self) -> GPTConfig:
+        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
+
+
 class KVCache:
     """Keys and values per layer, each (B, n_head, L, head_dim); grows as tokens are appended."""
 

@@ -24,28 +24,20 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-from splt_bench.models.gpt import GPT, GPTConfig, init_weights
+from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
 from splt_bench.models.latents import kl_to_uniform_bits, sample_straight_through
 from splt_bench.models.sequence import Normaliser, StepDecoder, masked_mse
 from splt_bench.models.tokens import StepTokens
 
 
 @dataclass
-class SPLTConfig:
+class SPLTConfig(SequenceModelConfig):
     """SPLT hyperparameters; defaults are the paper's toy values (reference toy config)."""
 
-    obs_dim: int = 4
-    act_dim: int = 1
-    n_layer: int = 4           # per network, all four the same size
-    n_head: int = 8
-    n_embd: int = 128
-    dropout: float = 0.1
     c: int = 2                 # values per latent
     n_w: int = 2               # world latents
     n_pi: int = 3              # policy latents (c^(n_w + n_pi) = 32 candidates)
     beta: float = 1e-3         # KL weight
-    window: int = 10           # K, training window in steps
-    history: int = 5           # k, planning context in steps
     horizon: int = 5           # h, planning horizon in steps
     gamma: float = 0.99
     action_weight: float = 5.0
@@ -53,9 +45,6 @@ class SPLTConfig:
     @property
     def block_size(self) -> int:
         return 2 * max(self.window, self.history + self.horizon)
-
-    def gpt(self) -> GPTConfig:
-        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
 
 
 # Reference values per task family (splt-model.md, section 9).

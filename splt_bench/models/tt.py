@@ -19,20 +19,12 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from splt_bench.models.gpt import GPT, GPTConfig, init_weights
+from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
 
 
 @dataclass
-class TTConfig:
-    obs_dim: int = 4
-    act_dim: int = 1
-    n_layer: int = 4
-    n_head: int = 8
-    n_embd: int = 128
-    dropout: float = 0.1
+class TTConfig(SequenceModelConfig):
     n_bins: int = 100
-    window: int = 10
-    history: int = 5           # context transitions at planning time
     gamma: float = 0.99
     action_weight: float = 5.0
 
@@ -43,9 +35,6 @@ class TTConfig:
     @property
     def block_size(self) -> int:
         return self.transition_dim * max(self.window, self.history + 6)
-
-    def gpt(self) -> GPTConfig:
-        return GPTConfig(self.n_layer, self.n_head, self.n_embd, self.dropout, self.block_size)
 
 
 class QuantileDiscretiser(nn.Module):
