@@ -53,24 +53,24 @@ class EpisodeRecord:
 def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
                  options: Sequence[dict[str, Any] | None] | None = None, *,
                  batch_size: int = 1024, record: bool = False,
-                 on_batch: Callable[[int], None] | None = None) -> list[EpisodeRecord]:
+                 on_done: Callable[[int], None] | None = None) -> list[EpisodeRecord]:
     """Run one episode per seed (in order) and return their records in the same order.
 
-    ``options[k]`` is passed to the reset of episode k. ``on_batch(n)`` is called after each
-    batch of ``n`` finished episodes (progress bars).
+    ``options[k]`` is passed to the reset of episode k. ``on_done(n)`` is called whenever
+    ``n`` more episodes have ended (progress bars).
     """
     options = list(options) if options is not None else [None] * len(seeds)
     records: list[EpisodeRecord] = []
     for start in range(0, len(seeds), batch_size):
         chunk = [int(s) for s in seeds[start:start + batch_size]]
-        records += _run_batch(spec, agent, chunk, options[start:start + batch_size], record)
-        if on_batch is not None:
-            on_batch(len(chunk))
+        records += _run_batch(spec, agent, chunk, options[start:start + batch_size], record,
+                              on_done or (lambda n: None))
     return records
 
 
 def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
-               options: list[dict[str, Any] | None], record: bool) -> list[EpisodeRecord]:
+               options: list[dict[str, Any] | None], record: bool,
+               on_done: Callable[[int], None]) -> list[EpisodeRecord]:
     n, t_max = len(seeds), spec.max_steps
     vec = make_vec(spec.id, n)
     try:
@@ -84,6 +84,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         except Exception as e:
             failure = [f"agent reset failed: {describe_exception(e)}"] * n
         live = np.array([f is None for f in failure])
+        on_done(int((~live).sum()))
         length = np.zeros(n, np.int64)
         ret, distance, progress = np.zeros(n), np.zeros(n), np.zeros(n)
         collisions, clipped = np.zeros(n, np.int64), np.zeros(n, np.int64)
@@ -102,6 +103,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         for t in range(t_max):
             if not live.any():
                 break
+            was_live = live.copy()
             try:
                 out = agent.act_batch(obs, live.copy())
                 actions = np.asarray(out.actions, np.float64)
@@ -111,6 +113,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             except Exception as e:
                 for slot in np.flatnonzero(live):
                     failure[slot] = f"agent raised {describe_exception(e)} at step {t}"
+                on_done(int(live.sum()))
                 live[:] = False
                 break
             for slot, reason in out.failures.items():
@@ -156,6 +159,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                     ev_buf.setdefault(name, np.zeros((n, t_max), column.dtype))
                     ev_buf[name][rows, t] = column[rows]
             live &= ~(step.terminated | step.truncated)
+            on_done(int((was_live & ~live).sum()))
             obs = step.observation
     finally:
         vec.close()

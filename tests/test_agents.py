@@ -142,3 +142,13 @@ def test_agent_reset_failure(agents_module):
     results = score("brake-or-go-v1", f"{agents_module}:broken_reset", 2, progress=False)
     assert all(e["failure"] == "agent reset failed: KeyError: 'no map'"
                for e in results["episodes"])
+
+
+def test_progress_counts_every_episode_once(agents_module, toy_spec):
+    from splt_bench.rollout import run_episodes
+
+    counted = []
+    loaded = load_agent(f"{agents_module}:bad:mode=raise", toy_spec)
+    records = run_episodes(toy_spec, loaded.agent, [0, 1, 2, 3], on_done=counted.append)
+    assert sum(counted) == len(records) == 4
+    assert len(counted) > 1                     # reported as episodes end, not once at the end

@@ -37,10 +37,8 @@ class RewardIsTheAction(TT):
 
     def logits(self, tokens, start, cache=None):
         n, d = self.cfg.n_bins, self.cfg.transition_dim
-        history = tokens.float()[:, None, :, None]
-        if cache.k[0] is not None:
-            history = torch.cat([cache.k[0], history], dim=2)
-        cache.k[0] = cache.v[0] = history
+        new = tokens.float()[:, None, :, None]
+        history, _ = cache.append(0, new, new)
         seq = history[:, 0, :, 0].long()
         b, t = tokens.shape
         out = torch.full((b, t, n), -1e9)

@@ -60,7 +60,7 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
     with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
               disable=not progress, dynamic_ncols=True) as bar:
         records = run_episodes(spec, loaded.agent, seeds, [eval_options(spec, s) for s in seeds],
-                               batch_size=batch_size, on_batch=bar.update)
+                               batch_size=batch_size, on_done=bar.update)
     wall = time.perf_counter() - started
     episodes_out = [episode_metrics(r, spec) for r in records]
     results = {

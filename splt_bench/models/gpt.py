@@ -45,15 +45,34 @@ class SequenceModelConfig:
 
 
 class KVCache:
-    """Keys and values per layer, each (B, n_head, L, head_dim); grows as tokens are appended."""
+    """Keys and values per layer in preallocated (B, n_head, block_size, head_dim) buffers.
 
-    def __init__(self, n_layer: int) -> None:
+    Appending writes in place, so decoding a token costs no copy of the past keys.
+    """
+
+    def __init__(self, n_layer: int, block_size: int) -> None:
+        self.block_size = block_size
         self.k: list[torch.Tensor | None] = [None] * n_layer
         self.v: list[torch.Tensor | None] = [None] * n_layer
+        self.lengths = [0] * n_layer
 
     @property
     def length(self) -> int:
-        return 0 if self.k[0] is None else self.k[0].shape[2]
+        return self.lengths[0]
+
+    def append(self, layer: int, k: torch.Tensor, v: torch.Tensor
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+        """Add (B, H, T, D) keys and values; returns all of them so far (views)."""
+        start, end = self.lengths[layer], self.lengths[layer] + k.shape[2]
+        if end > self.block_size:
+            raise ValueError(f"KV cache holds {self.block_size} tokens, asked for {end}")
+        if self.k[layer] is None:
+            shape = (k.shape[0], k.shape[1], self.block_size, k.shape[3])
+            self.k[layer], self.v[layer] = k.new_zeros(shape), v.new_zeros(shape)
+        self.k[layer][:, :, start:end] = k
+        self.v[layer][:, :, start:end] = v
+        self.lengths[layer] = end
+        return self.k[layer][:, :, :end], self.v[layer][:, :, :end]
 
     def select(self, rows: torch.Tensor) -> None:
         """Keep (and repeat) batch rows: row b of the new cache is row ``rows[b]`` of the old."""
@@ -76,10 +95,7 @@ class SelfAttention(nn.Module):
         q, k, v = self.qkv(x).split(E, dim=2)
         q, k, v = (t.view(B, T, self.n_head, E // self.n_head).transpose(1, 2) for t in (q, k, v))
         if cache is not None:
-            if cache.k[layer] is not None:
-                k = torch.cat([cache.k[layer], k], dim=2)
-                v = torch.cat([cache.v[layer], v], dim=2)
-            cache.k[layer], cache.v[layer] = k, v
+            k, v = cache.append(layer, k, v)
         L = k.shape[2]
         mask, is_causal = None, False
         if causal and T == L:
@@ -124,7 +140,7 @@ class GPT(nn.Module):
         return self.ln_f(x)
 
     def new_cache(self) -> KVCache:
-        return KVCache(self.cfg.n_layer)
+        return KVCache(self.cfg.n_layer, self.cfg.block_size)
 
 
 def init_weights(module: nn.Module) -> None:
