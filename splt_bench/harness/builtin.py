@@ -17,9 +17,9 @@ class RandomAgent:
     batched = True
 
     def __init__(self, spec: TaskSpec) -> None:
-        from splt_bench.tasks.registry import make_vec
+        from splt_bench.tasks.registry import action_space
 
-        space = make_vec(spec.id, 1).action_space
+        space = action_space(spec.id)
         self.low, self.high = space.low.astype(np.float64), space.high.astype(np.float64)
         self.rngs: list[np.random.Generator] = []
 

@@ -26,9 +26,9 @@ class ContextAgent:
         self.rtg: list[list[float]] = []
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        from splt_bench.tasks.registry import make_vec
+        from splt_bench.tasks.registry import action_space
 
-        space = make_vec(task.id, 1).action_space
+        space = action_space(task.id)
         self.low, self.high = space.low, space.high
         self.obs, self.act = [[] for _ in seeds], [[] for _ in seeds]
         self.rtg = [[self.target] if self.target is not None else [] for _ in seeds]

@@ -188,9 +188,9 @@ class SPLTAgent:
         self.act: list[list[np.ndarray]] = []
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        from splt_bench.tasks.registry import make_vec
+        from splt_bench.tasks.registry import action_space
 
-        space = make_vec(task.id, 1).action_space
+        space = action_space(task.id)
         self.low, self.high = space.low, space.high
         self.max_steps = task.max_steps
         self.obs = [[] for _ in seeds]

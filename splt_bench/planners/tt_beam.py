@@ -141,9 +141,9 @@ class TTAgent:
         self.history = history or model.cfg.history
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        from splt_bench.tasks.registry import make_vec
+        from splt_bench.tasks.registry import action_space
 
-        space = make_vec(task.id, 1).action_space
+        space = action_space(task.id)
         self.low, self.high, self.max_steps = space.low, space.high, task.max_steps
         self.generator = torch.Generator().manual_seed(int(seeds[0]) if len(seeds) else 0)
         self.steps: list[list[np.ndarray]] = [[] for _ in seeds]   # raw transitions

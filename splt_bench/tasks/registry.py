@@ -81,6 +81,16 @@ def make_vec(task_id: str, num_envs: int):
     return resolve(backend(spec).vec)(spec, num_envs)
 
 
+@cache
+def action_space(task_id: str) -> gym.spaces.Box:
+    """The task's (single-episode) action space."""
+    vec = make_vec(task_id, 1)
+    try:
+        return vec.action_space
+    finally:
+        vec.close()
+
+
 def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any] | None:
     return resolve(backend(spec).eval_options)(spec, seed)
 
