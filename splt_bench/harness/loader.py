@@ -123,9 +123,7 @@ def _load_checkpoint(text: str, folder: Path, params: dict[str, Any],
 
     try:
         agent, config, meta = checkpoint_agent(folder, spec, **params)
-    except TypeError as e:
-        raise AgentSpecError(f"agent '{text}': {e}") from None
-    except ValueError as e:
+    except (TypeError, ValueError) as e:
         raise AgentSpecError(f"agent '{text}': {e}") from None
     kind = config["kind"]
     return LoadedAgent(agent, text, "checkpoint", kind, params, _label(kind, params),

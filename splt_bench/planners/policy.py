@@ -8,6 +8,7 @@ import numpy as np
 import torch
 
 from splt_bench.harness.agents import BatchAction
+from splt_bench.planners.history import StepHistory
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -21,8 +22,7 @@ class ContextAgent:
                  target: float | None = None) -> None:
         self.model, self.target = model, target
         self.history = history or model.cfg.history
-        self.obs: list[list[np.ndarray]] = []
-        self.act: list[list[np.ndarray]] = []
+        self.steps = StepHistory(0, 0)
         self.rtg: list[list[float]] = []
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
@@ -30,7 +30,7 @@ class ContextAgent:
 
         space = action_space(task.id)
         self.low, self.high = space.low, space.high
-        self.obs, self.act = [[] for _ in seeds], [[] for _ in seeds]
+        self.steps = StepHistory(len(seeds), len(self.low))
         self.rtg = [[self.target] if self.target is not None else [] for _ in seeds]
 
     def observe_batch(self, rewards: np.ndarray, live: np.ndarray) -> None:
@@ -40,26 +40,18 @@ class ContextAgent:
             self.rtg[slot].append(self.rtg[slot][-1] - float(rewards[slot]))
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
-        n, dim = len(self.obs), len(self.low)
-        actions = np.zeros((n, dim), np.float32)
+        n = len(self.steps.obs)
+        actions = np.zeros((n, len(self.low)), np.float32)
         slots = np.flatnonzero(live)
-        for slot in slots:
-            self.obs[slot].append(np.asarray(observations[slot], np.float32))
-        for t in sorted({len(self.obs[s]) for s in slots}):
-            group = [s for s in slots if len(self.obs[s]) == t]
-            k = min(self.history, t)
-            context = {
-                "observations": torch.as_tensor(np.stack([self.obs[s][-k:] for s in group])),
-                "actions": torch.as_tensor(np.stack(
-                    [np.reshape(self.act[s][t - k:t - 1], (k - 1, dim)) for s in group]
-                ).astype(np.float32)),
-            }
+        self.steps.add_observations(observations, slots)
+        for _, group, obs, act in self.steps.contexts(slots, self.history):
+            context = {"observations": obs, "actions": act}
             if self.target is not None:
+                k = obs.shape[1]
                 context["returns"] = torch.as_tensor(
                     np.array([self.rtg[s][-k:] for s in group], np.float32))
             actions[group] = np.clip(self.model.act(context).numpy(), self.low, self.high)
-        for slot in slots:
-            self.act[slot].append(actions[slot])
+        self.steps.add_actions(actions, slots)
         predicted = None
         if self.target is not None:
             predicted = np.array([self.rtg[s][-1] if live[s] else np.nan for s in range(n)])

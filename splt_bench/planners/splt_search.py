@@ -24,6 +24,7 @@ from splt_bench.harness.agents import BatchAction
 from splt_bench.models.latents import enumerate_latents, pair_indices
 from splt_bench.models.sequence import StepDecoder
 from splt_bench.models.splt import SPLT
+from splt_bench.planners.history import StepHistory
 from splt_bench.tasks.spec import TaskSpec
 
 AGGREGATIONS = ("min", "max", "mean", "cvar:<alpha>")
@@ -184,8 +185,7 @@ class SPLTAgent:
         if 2 * (self.history + self.horizon) > model.cfg.block_size:
             raise ValueError(f"history {self.history} + horizon {self.horizon} exceed the "
                              f"model's block of {model.cfg.block_size // 2} steps")
-        self.obs: list[list[np.ndarray]] = []
-        self.act: list[list[np.ndarray]] = []
+        self.steps = StepHistory(0, 0)
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
         from splt_bench.tasks.registry import action_space
@@ -193,28 +193,18 @@ class SPLTAgent:
         space = action_space(task.id)
         self.low, self.high = space.low, space.high
         self.max_steps = task.max_steps
-        self.obs = [[] for _ in seeds]
-        self.act = [[] for _ in seeds]
+        self.steps = StepHistory(len(seeds), len(self.low))
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
-        n = len(self.obs)
+        n = len(self.steps.obs)
         actions = np.zeros((n, len(self.low)), np.float32)
         predicted = np.full(n, np.nan)
         slots = np.flatnonzero(live)
-        for slot in slots:
-            self.obs[slot].append(np.asarray(observations[slot], np.float32))
-        steps = {len(self.obs[s]) for s in slots}
-        for t in sorted(steps):                                  # episodes at the same step
-            group = [s for s in slots if len(self.obs[s]) == t]
-            k = min(self.history, t)
-            dim = len(self.low)
-            obs = torch.as_tensor(np.stack([self.obs[s][-k:] for s in group]))
-            act = torch.as_tensor(np.stack([np.reshape(self.act[s][t - k:t - 1], (k - 1, dim))
-                                            for s in group]).astype(np.float32))
+        self.steps.add_observations(observations, slots)
+        for t, group, obs, act in self.steps.contexts(slots, self.history):
             h = min(self.horizon, self.max_steps - (t - 1))
             a, r, _ = plan(self.model, obs, act, h, self.agg, self.cached)
             a = np.clip(a.numpy(), self.low, self.high)
             actions[group], predicted[group] = a, r.numpy()
-        for slot in slots:
-            self.act[slot].append(actions[slot])
+        self.steps.add_actions(actions, slots)
         return BatchAction(actions, predicted)
