@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from splt_bench.harness.agents import BatchAgent, describe_exception
-from splt_bench.tasks.registry import make_vec
+from splt_bench.tasks.registry import backend, make_vec, resolve
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -60,6 +60,8 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
     ``n`` more episodes have ended (progress bars).
     """
     options = list(options) if options is not None else [None] * len(seeds)
+    cap = getattr(resolve(backend(spec).vec), "max_envs", None)   # process-backed simulators
+    batch_size = min(batch_size, cap) if cap else batch_size
     records: list[EpisodeRecord] = []
     for start in range(0, len(seeds), batch_size):
         chunk = [int(s) for s in seeds[start:start + batch_size]]
@@ -91,6 +93,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         infractions: dict[str, np.ndarray] = {}
         goal = np.zeros(n, bool)
         has_goal = False
+        route_length: np.ndarray | None = None
         terminated, truncated = np.zeros(n, bool), np.zeros(n, bool)
         predicted = np.full(n, np.nan)
         if record:
@@ -145,6 +148,8 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             for kind, count in ev.infractions.items():
                 infractions.setdefault(kind, np.zeros(n, np.int64))
                 infractions[kind] += np.where(live, count, 0)
+            if ev.route_length_m is not None:
+                route_length = ev.route_length_m
             if ev.goal_reached is not None:
                 has_goal = True
                 goal |= live & ev.goal_reached
@@ -181,7 +186,8 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             goal_reached=bool(goal[k]) if has_goal else None,
             clipped_actions=int(clipped[k]),
             predicted_return=None if np.isnan(predicted[k]) else float(predicted[k]),
-            failure=failure[k], trajectory=traj))
+            failure=failure[k], trajectory=traj,
+            extras={} if route_length is None else {"route_length_m": float(route_length[k])}))
     return records
 
 

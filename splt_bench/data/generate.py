@@ -26,6 +26,7 @@ from tqdm import tqdm
 from splt_bench.data import schema
 from splt_bench.errors import DatasetError
 from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
+from splt_bench.harness.metrics import route_completion
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.seeding import episode_streams
 from splt_bench.tasks.registry import backend, get_spec, resolve
@@ -70,8 +71,8 @@ def episode_reset_seed(task_id: str, reset_word: int) -> int:
     return data.start + reset_word % len(data)
 
 
-def generate_shard(config: GenerateConfig, index: int) -> tuple[list[EpisodeRecord],
-                                                                list[dict[str, Any]]]:
+def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = None
+                   ) -> tuple[list[EpisodeRecord], list[dict[str, Any]]]:
     """Run the episodes of shard ``index`` (all of them; the caller may cut the last shard)."""
     spec = get_spec(config.task_id)
     ids = range(index * config.episodes_per_shard, (index + 1) * config.episodes_per_shard)
@@ -80,7 +81,8 @@ def generate_shard(config: GenerateConfig, index: int) -> tuple[list[EpisodeReco
     oracle = resolve(backend(spec).oracle)
     policy, params = oracle.dataset_policy(spec, spec.dataset, [s[1] for s in streams],
                                            [s[2] for s in streams])
-    records = run_episodes(spec, policy, seeds, record=True, batch_size=len(seeds))
+    records = run_episodes(spec, policy, seeds, record=True,
+                           batch_size=batch_size or len(seeds))
     for record in records:
         if record.failure is not None:
             raise DatasetError(f"{spec.id}: data episode with seed {record.seed} failed: "
@@ -115,9 +117,11 @@ def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], in
         rows.append({"episode_id": first_id + k, "shard": index, "row_offset": offset,
                      "length": r.length, "seed": r.seed, **p, "return": r.ret,
                      "terminated": r.terminated, "truncated": r.truncated,
-                     "crashed": r.collisions > 0, "success": r.collisions == 0,
+                     "crashed": r.collisions > 0,
+                     "success": r.collisions == 0 and r.goal_reached in (None, True),
                      "km_driven": r.distance_m / 1000.0, "collisions": r.collisions,
-                     "rc_pct": min(100.0, 100.0 * r.progress_m / route_length_m)})
+                     "rc_pct": route_completion(r.progress_m, r.extras.get(
+                         "route_length_m", route_length_m), r.goal_reached)})
         offset += r.length
     return rows
 
@@ -142,10 +146,16 @@ def _worker(args: tuple[GenerateConfig, int]):
     return generate_shard(*args)
 
 
+def process_backed(task_id: str) -> bool:
+    """Whether the task's vec runs each episode in a worker process of its own (SUMO)."""
+    return hasattr(resolve(backend(get_spec(task_id)).vec), "max_envs")
+
+
 def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
-    if workers <= 1:
+    if workers <= 1 or process_backed(config.task_id):
+        # a process-backed vec runs `workers` episodes at once in its own worker processes
         for index in todo:
-            yield index, generate_shard(config, index)
+            yield index, generate_shard(config, index, max(1, workers))
         return
     ctx = mp.get_context("spawn")
     with ctx.Pool(workers) as pool:

@@ -51,7 +51,8 @@ def route_completion(progress_m: float, route_length_m: float, goal_reached: boo
 
 def episode_metrics(record: EpisodeRecord, spec: TaskSpec) -> dict[str, Any]:
     """The per-episode record of a results file."""
-    rc = route_completion(record.progress_m, spec.route_length_m, record.goal_reached)
+    route_length = float(record.extras.get("route_length_m", spec.route_length_m))
+    rc = route_completion(record.progress_m, route_length, record.goal_reached)
     off_road_pct = float(record.extras.get("off_road_pct", 0.0))
     counted = {k: v for k, v in record.infractions.items() if k != "off_road"}
     success = (record.failure is None and record.collisions == 0

@@ -76,6 +76,97 @@ class KVCache:
         self.k = [None if k is None else k[rows] for k in self.k]
         self.v = [None if v is None else v[rows] for v in self.v]
 
+    def attend(self, layer: int, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor,
+               causal: bool) -> torch.Tensor:
+        """Append the new keys and values, then attend the queries over everything cached."""
+        k, v = self.append(layer, k, v)
+        return attention(q, k, v, causal)
+
+
+class PrefixKVCache(KVCache):
+    """A cache whose first append is a prefix shared by groups of rows (a beam search).
+
+    The prefix is stored once per group (N rows); later tokens are stored per row, and rows
+    stay grouped: after :meth:`select`, row b belongs to group ``b // (B / N)``, so every
+    selection must keep rows group-major with equal group sizes. Single-token queries attend to
+    the shared prefix by a batched matmul per group, which avoids copying the prefix for every
+    row on each append and selection. ``append`` returns the full keys per row (materialised).
+    """
+
+    def __init__(self, n_layer: int, block_size: int) -> None:
+        super().__init__(n_layer, block_size)
+        self.pk: list[torch.Tensor | None] = [None] * n_layer
+        self.pv: list[torch.Tensor | None] = [None] * n_layer
+        self.group: torch.Tensor | None = None          # group of each row
+
+    @property
+    def length(self) -> int:
+        prefix = 0 if self.pk[0] is None else self.pk[0].shape[2]
+        return prefix + super().length
+
+    def _groups(self, rows: int) -> int:
+        n = self.pk[0].shape[0]
+        if self.group is None:
+            self.group = torch.arange(n)
+        if rows % n or not torch.equal(self.group, torch.arange(n).repeat_interleave(rows // n)):
+            raise ValueError("PrefixKVCache rows must stay group-major with equal group sizes")
+        return n
+
+    def append(self, layer: int, k: torch.Tensor, v: torch.Tensor
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+        if self.pk[layer] is None:
+            self.pk[layer], self.pv[layer] = k, v
+            return k, v
+        own_k, own_v = super().append(layer, k, v)
+        rows = self.group if self.group is not None else torch.arange(k.shape[0])
+        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
+            raise ValueError(f"KV cache holds {self.block_size} tokens")
+        return (torch.cat([self.pk[layer][rows], own_k], dim=2),
+                torch.cat([self.pv[layer][rows], own_v], dim=2))
+
+    def select(self, rows: torch.Tensor) -> None:
+        self.group = (self.group if self.group is not None else torch.arange(
+            self.pk[0].shape[0]))[rows]
+        super().select(rows)
+
+    def attend(self, layer: int, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor,
+               causal: bool) -> torch.Tensor:
+        B, H, T, D = q.shape
+        if self.pk[layer] is None:
+            self.pk[layer], self.pv[layer] = k, v
+            return attention(q, k, v, causal)
+        if T != 1:
+            raise ValueError("PrefixKVCache decodes one token at a time after the prefix")
+        n = self._groups(B)
+        own_k, own_v = KVCache.append(self, layer, k, v)             # (B, H, L_own, D)
+        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
+            raise ValueError(f"KV cache holds {self.block_size} tokens")
+        qg = q.view(n, B // n, H, D).transpose(1, 2)                   # (n, H, w, D)
+        scale = D ** -0.5
+        s_pre = (qg @ self.pk[layer].transpose(-1, -2)) * scale        # (n, H, w, L_pre)
+        s_own = (q @ own_k.transpose(-1, -2))[:, :, 0] * scale         # (B, H, L_own)
+        s_own = s_own.view(n, B // n, H, -1).transpose(1, 2)           # (n, H, w, L_own)
+        p = torch.cat([s_pre, s_own], dim=-1).softmax(-1)
+        split = s_pre.shape[-1]
+        y = p[..., :split] @ self.pv[layer]                            # (n, H, w, D)
+        p_own = p[..., split:].transpose(1, 2).reshape(B, H, 1, -1)
+        y = y.transpose(1, 2).reshape(B, H, 1, D) + p_own @ own_v
+        return y
+
+
+def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
+              dropout: float = 0.0) -> torch.Tensor:
+    """SDPA of (B, H, T, D) queries over (B, H, L, D) keys; causal queries sit at the end."""
+    T, L = q.shape[2], k.shape[2]
+    mask, is_causal = None, False
+    if causal and T == L:
+        is_causal = True
+    elif causal:   # T new queries at positions L - T .. L - 1 attend to keys 0 .. their own
+        mask = torch.arange(L, device=q.device)[None, :] <= torch.arange(
+            L - T, L, device=q.device)[:, None]
+    return F.scaled_dot_product_attention(q, k, v, attn_mask=mask, is_causal=is_causal,
+                                          dropout_p=dropout)
+
 
 class SelfAttention(nn.Module):
     def __init__(self, cfg: GPTConfig) -> None:
@@ -92,16 +183,9 @@ class SelfAttention(nn.Module):
         q, k, v = self.qkv(x).split(E, dim=2)
         q, k, v = (t.view(B, T, self.n_head, E // self.n_head).transpose(1, 2) for t in (q, k, v))
         if cache is not None:
-            k, v = cache.append(layer, k, v)
-        L = k.shape[2]
-        mask, is_causal = None, False
-        if causal and T == L:
-            is_causal = True
-        elif causal:   # T new queries at positions L - T .. L - 1 attend to keys 0 .. their own
-            mask = torch.arange(L, device=x.device)[None, :] <= torch.arange(
-                L - T, L, device=x.device)[:, None]
-        y = F.scaled_dot_product_attention(q, k, v, attn_mask=mask, is_causal=is_causal,
-                                           dropout_p=self.dropout if self.training else 0.0)
+            y = cache.attend(layer, q, k, v, causal)
+        else:
+            y = attention(q, k, v, causal, self.dropout if self.training else 0.0)
         y = y.transpose(1, 2).reshape(B, T, E)          # (B, T, E)
         return self.resid_drop(self.proj(y))
 

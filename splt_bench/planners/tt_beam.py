@@ -21,6 +21,7 @@ import numpy as np
 import torch
 
 from splt_bench.harness.agents import BatchAction
+from splt_bench.models.gpt import KVCache, PrefixKVCache
 from splt_bench.models.tt import TT
 from splt_bench.tasks.spec import TaskSpec
 
@@ -58,9 +59,11 @@ def filter_logits(logits: torch.Tensor, cdf: float | None = None, k: int | None 
 class _Decoder:
     """Token-by-token sampling with a KV cache over a batch of sequences."""
 
-    def __init__(self, model: TT, generator: torch.Generator) -> None:
+    def __init__(self, model: TT, generator: torch.Generator, shared_prefix: bool = True
+                 ) -> None:
         self.model, self.gen = model, generator
-        self.cache = model.gpt.new_cache()
+        cache = PrefixKVCache if shared_prefix else KVCache
+        self.cache = cache(model.gpt.cfg.n_layer, model.gpt.cfg.block_size)
         self.length = 0
         self.next_logits: torch.Tensor | None = None
 
@@ -86,14 +89,19 @@ class _Decoder:
 
 @torch.inference_mode()
 def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
-              generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor]:
-    """Context token ids (N, L) -> (first action bins (N, act_dim), best beam value (N,))."""
+              generator: torch.Generator, shared_prefix: bool = True
+              ) -> tuple[torch.Tensor, torch.Tensor]:
+    """Context token ids (N, L) -> (first action bins (N, act_dim), best beam value (N,)).
+
+    ``shared_prefix`` keeps the context's keys once per episode (:class:`PrefixKVCache`);
+    False copies them into every beam row (the plain cache; same results, slower).
+    """
     mc = model.cfg
     n = context.shape[0]
     obs_dims = range(mc.obs_dim)
     act_dims = range(mc.obs_dim, mc.obs_dim + mc.act_dim)
     r_dim, v_dim = mc.obs_dim + mc.act_dim, mc.obs_dim + mc.act_dim + 1
-    dec = _Decoder(model, generator)
+    dec = _Decoder(model, generator, shared_prefix)
     dec.feed(context)
     width = 1
     rewards = torch.zeros(n, horizon + 1)

@@ -29,6 +29,12 @@ class Backend:
 
 
 BACKENDS: dict[str, Backend] = {
+    "nocrash": Backend(
+        env="splt_bench.tasks.nocrash.vec:NoCrashEnv",
+        vec="splt_bench.tasks.nocrash.vec:NoCrashVec",
+        eval_options="splt_bench.tasks.nocrash.vec:eval_options",
+        oracle="splt_bench.oracles.nocrash",
+    ),
     "brake_or_go": Backend(
         env="splt_bench.tasks.brake_or_go:BrakeOrGoEnv",
         vec="splt_bench.tasks.brake_or_go:BrakeOrGoVec",

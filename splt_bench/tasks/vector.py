@@ -27,6 +27,7 @@ class StepEvents:
     collisions: np.ndarray          # vehicle collisions this step (count)
     infractions: dict[str, np.ndarray] = field(default_factory=dict)  # type -> count this step
     goal_reached: np.ndarray | None = None
+    route_length_m: np.ndarray | None = None   # per-slot route length, where routes differ
 
 
 @dataclass

@@ -1,0 +1,117 @@
+"""TTC-based autopilots for the NoCrash task (the paper's data autopilots, in SUMO).
+
+Speed: track a desired speed, slow down in turns (lateral acceleration limit), keep a time headway to the leader (``v <= (gap - s0) / T``),
+brake to a stop when the time to collision drops under a threshold, and stop for a red or
+yellow light when it can stop comfortably. Steering: pure pursuit on the observed heading error
+to the look-ahead point. Each episode draws an aggressiveness ``g`` in [0, 1] that moves every
+parameter linearly from the cautious preset (g = 0) to the aggressive one (g = 1).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from splt_bench.harness.agents import BatchAction
+from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
+
+#                    cautious, aggressive
+PRESETS = {"desired_speed": (7.0, 11.11),   # m/s
+           "headway_s": (2.0, 0.8),
+           "min_gap_m": (4.0, 1.5),
+           "ttc_brake_s": (4.0, 1.5),
+           "stop_decel": (2.0, 3.0),        # m/s^2 it is willing to use to stop for a light
+           "lateral_accel": (1.5, 4.0)}     # m/s^2 in turns
+LIGHT_MARGIN_M = 2.0
+MAX_DECEL = 4.5                             # the ego vType's braking limit in SUMO
+
+
+def preset(g: np.ndarray) -> dict[str, np.ndarray]:
+    g = np.clip(np.asarray(g, np.float64), 0.0, 1.0)
+    return {k: lo + g * (hi - lo) for k, (lo, hi) in PRESETS.items()}
+
+
+class AutopilotPolicy:
+    """Batched autopilot: one aggressiveness per slot, optional Gaussian action noise."""
+
+    batched = True
+
+    def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
+                 noise: float = 0.0) -> None:
+        if aggressiveness is not None and not 0.0 <= aggressiveness <= 1.0:
+            raise ValueError(f"aggressiveness = {aggressiveness!r} should be in [0, 1]")
+        if not np.isfinite(noise) or noise < 0:
+            raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
+        p = spec.params
+        self.max_speed, self.max_steer = p["max_speed"], p["max_steer"]
+        self.wheelbase, self.lookahead = p["wheelbase_m"], p["lookahead_m"]
+        self.range = p["sensing_range_m"]
+        self.fixed, self.noise = aggressiveness, noise
+        self.preset_g: np.ndarray | None = None
+        self.noise_rngs: list[np.random.Generator] = []
+
+    def configure(self, g: np.ndarray, noise_rngs: Sequence[np.random.Generator]) -> None:
+        """Per-episode aggressiveness and noise streams for data collection (kept by
+        ``reset_batch`` for a batch of exactly these episodes, in order)."""
+        self.preset_g, self.queue = np.asarray(g, np.float64), list(noise_rngs)
+        self.offset = 0
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        n = len(seeds)
+        if self.preset_g is not None:
+            self.g = self.preset_g[self.offset:self.offset + n]
+            self.rngs = self.queue[self.offset:self.offset + n]
+            self.offset += n
+        else:
+            self.g = np.full(n, 0.5 if self.fixed is None else self.fixed)
+            self.rngs = [np.random.default_rng([s, 3]) for s in seeds]
+        self.params = preset(self.g)
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
+        o = observations.astype(np.float64)
+        heading, speed, gap, lead_speed, light = o[:, 0], o[:, 2], o[:, 3], o[:, 4], o[:, 5]
+        p = self.params
+        target = p["desired_speed"].copy()
+        has_leader = gap < self.range
+        follow = np.maximum(0.0, (gap - p["min_gap_m"]) / p["headway_s"])
+        target = np.where(has_leader, np.minimum(target, follow), target)
+        closing = speed - lead_speed
+        ttc = np.where(closing > 1e-3, gap / np.maximum(closing, 1e-3), np.inf)
+        target = np.where(has_leader & (ttc < p["ttc_brake_s"]), 0.0, target)
+        room = light - LIGHT_MARGIN_M
+        can_stop = speed ** 2 / (2 * MAX_DECEL) <= np.maximum(room, 0.0) + 0.5
+        stop_speed = np.sqrt(2 * p["stop_decel"] * np.maximum(room, 0.0))
+        target = np.where((light < self.range) & can_stop, np.minimum(target, stop_speed),
+                          target)
+        curvature = 2 * np.sin(np.abs(heading)) / self.lookahead          # pure pursuit
+        target = np.minimum(target, np.sqrt(p["lateral_accel"] / np.maximum(curvature, 1e-6)))
+        steer = np.arctan(self.wheelbase * curvature) * np.sign(heading)
+        action = np.stack([2 * target / self.max_speed - 1, steer / self.max_steer], axis=1)
+        if self.noise > 0:
+            action += self.noise * np.stack([r.standard_normal(2) for r in self.rngs])
+        return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
+
+
+def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
+              noise: float = 0.0) -> AutopilotPolicy:
+    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
+    return AutopilotPolicy(spec, aggressiveness, noise)
+
+
+def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
+                   oracle_rngs: Sequence[np.random.Generator],
+                   noise_rngs: Sequence[np.random.Generator]
+                   ) -> tuple[AutopilotPolicy, list[dict[str, Any]]]:
+    """Aggressiveness ~ U(low, high) per episode, N(0, noise^2) on both action dims."""
+    p = recipe.params
+    g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
+                  for rng in oracle_rngs])
+    policy = AutopilotPolicy(spec, noise=p["action_noise"])
+    policy.configure(g, noise_rngs)
+    return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]
+
+
+# The controller the DT(e) target refers to (the best preset of the data, see the task card).
+EXPERT = {"aggressiveness": 0.5}

@@ -1,0 +1,1 @@
+"""NoCrash-like urban driving in SUMO (libsumo): towns, one simulation, the batched task."""

@@ -1,0 +1,242 @@
+"""One NoCrash episode in a libsumo simulation owned by this process.
+
+libsumo runs one simulation per process, so a process holds at most one :class:`NoCrashSim`;
+parallel episodes run in worker processes (:mod:`splt_bench.tasks.nocrash.vec`).
+
+SUMO drives the ego along its route at the commanded speed (``vehicle.setSpeed`` with speed mode
+6: accel/decel limits only, so the ego can rear-end and run red lights). The lateral part is
+ours: a kinematic bicycle in the route's Frenet frame, with the lateral offset ``d`` (m, left
+positive) and heading ``psi`` relative to the centreline. Per step, with ``ds`` the metres
+driven: ``psi += ds tan(delta) / wheelbase - (change of the centreline heading) + noise``,
+``d += ds sin(psi)``. Junction turns change the centreline heading, so the agent has to steer
+through them, and a small heading noise (seeded) makes it correct on straights. Leaving the lane
+(``|d| > lane_invasion_m``) is a lane invasion.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+from bisect import bisect_right
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from splt_bench.errors import SpltBenchError
+from splt_bench.tasks.nocrash.town import Route, Town, load_town
+from splt_bench.tasks.spec import TaskSpec
+
+EGO = "ego"
+OBS_NAMES = ("heading_error", "lane_offset", "speed", "leader_gap", "leader_speed",
+             "red_light_distance")
+RED = frozenset("rR")
+SUBSTEPS = 4
+LIGHT_AHEAD = frozenset("rRyY")    # the observation reports red and yellow lights
+
+
+class SimulatorError(SpltBenchError):
+    """SUMO failed (error, crash or a blocked insertion); the episode cannot go on."""
+
+
+def libsumo():
+    """``import libsumo`` without its pyarrow version banner on stdout."""
+    with contextlib.redirect_stdout(io.StringIO()):
+        import libsumo as module
+    return module
+
+
+@dataclass(frozen=True)
+class NoCrashParams:
+    town: str
+    background_vehicles: int
+    sensing_range_m: float
+    max_speed: float          # m/s; target speed = (a0 + 1) / 2 * max_speed
+    max_steer: float          # rad; steering angle = a1 * max_steer
+    wheelbase_m: float
+    lookahead_m: float
+    lane_invasion_m: float
+    heading_noise: float      # rad per sqrt(m) driven
+    speed_reward: float
+    lane_penalty: float
+    event_penalty: float
+    timeout_speed: float      # m/s: the route timeout is length / this + timeout_extra_s
+    timeout_extra_s: float
+
+    @classmethod
+    def from_spec(cls, spec: TaskSpec) -> NoCrashParams:
+        return cls(**{k: spec.params[k] for k in cls.__dataclass_fields__})
+
+
+class _Centreline:
+    """Fast scalar interpolation of a route's centreline (Python lists and bisect)."""
+
+    def __init__(self, route: Route) -> None:
+        self.s, self.x, self.y = route.s.tolist(), route.x.tolist(), route.y.tolist()
+        self.h = route.heading.tolist()
+
+    def pose(self, s: float) -> tuple[float, float, float]:
+        k = min(max(bisect_right(self.s, s) - 1, 0), len(self.s) - 2)
+        s0, s1 = self.s[k], self.s[k + 1]
+        f = min(max((s - s0) / (s1 - s0), 0.0), 1.0)
+        return (self.x[k] + f * (self.x[k + 1] - self.x[k]),
+                self.y[k] + f * (self.y[k + 1] - self.y[k]),
+                self.h[k] + f * (self.h[k + 1] - self.h[k]))
+
+
+@dataclass
+class StepResult:
+    observation: np.ndarray
+    reward: float
+    terminated: bool
+    truncated: bool
+    distance_m: float
+    speed: float
+    collision: bool
+    red_light: bool
+    lane_invasion: bool
+    blocked: bool
+    goal: bool
+
+
+class NoCrashSim:
+    def __init__(self, spec: TaskSpec) -> None:
+        self.spec, self.p = spec, NoCrashParams.from_spec(spec)
+        self.town: Town = load_town(self.p.town)
+        self.sumo = libsumo()
+        self.started = False
+        self.lines = [_Centreline(r) for r in self.town.routes]
+
+    def _args(self, seed: int) -> list[str]:
+        return ["-n", str(self.town.net_file), "-r", str(self.town.route_file),
+                "--step-length", str(self.spec.dt), "--seed", str(seed % 2**31),
+                "--collision.action", "warn", "--collision.check-junctions", "true",
+                "--collision.mingap-factor", "0", "--time-to-teleport", "60",
+                "--no-step-log", "true", "--no-warnings", "true",
+                "--duration-log.disable", "true"]
+
+    def timeout_steps(self, route: int) -> int:
+        seconds = self.town.routes[route].length_m / self.p.timeout_speed + self.p.timeout_extra_s
+        return min(self.spec.max_steps, math.ceil(seconds / self.spec.dt))
+
+    def reset(self, seed: int, route: int) -> np.ndarray:
+        if not 0 <= route < len(self.town.routes):
+            raise ValueError(f"route = {route} should be in [0, {len(self.town.routes)})")
+        sumo, args = self.sumo, self._args(seed)
+        try:
+            if self.started:
+                sumo.load(args)
+            else:
+                sumo.start(["sumo", *args])
+                self.started = True
+            self.rng = np.random.default_rng([seed, 7])
+            for i in range(self.p.background_vehicles):
+                self._add_background(f"bg{i}")
+            self.n_added = self.p.background_vehicles
+            sumo.simulationStep()
+            self._insert_ego(route)
+        except SimulatorError:
+            raise
+        except Exception as e:   # libsumo.TraCIException and friends
+            raise SimulatorError(f"SUMO failed at reset: {e}") from None
+        self.route, self.line = self.town.routes[route], self.lines[route]
+        self.limit = self.timeout_steps(route)
+        self.t, self.d, self.psi, self.speed = 0, 0.0, 0.0, 0.0
+        self.s = sumo.vehicle.getDistance(EGO)
+        return self._observe()
+
+    def _add_background(self, vid: str) -> None:
+        k = int(self.rng.integers(self.town.background_routes))
+        self.sumo.vehicle.add(vid, f"bg{k}", typeID="background", departPos="random_free",
+                              departLane="best", departSpeed="max")
+
+    def _insert_ego(self, route: int) -> None:
+        sumo, edges = self.sumo, self.town.routes[route].edges
+        sumo.route.add(EGO, list(edges))
+        sumo.vehicle.add(EGO, EGO, typeID="ego", departPos="base", departSpeed="0",
+                         arrivalPos="max")
+        for _ in range(50):
+            for vid in sumo.edge.getLastStepVehicleIDs(edges[0]):
+                if vid != EGO:
+                    sumo.vehicle.remove(vid)
+            sumo.simulationStep()
+            if EGO in sumo.vehicle.getIDList():
+                sumo.vehicle.setSpeedMode(EGO, 6)
+                return
+        raise SimulatorError(f"ego could not be inserted on route {route} ({edges[0]})")
+
+    def step(self, action: np.ndarray) -> StepResult:
+        try:
+            return self._step(float(action[0]), float(action[1]))
+        except SimulatorError:
+            raise
+        except Exception as e:
+            raise SimulatorError(f"SUMO failed at step {self.t}: {e}") from None
+
+    def _step(self, a_speed: float, a_steer: float) -> StepResult:
+        sumo, p = self.sumo, self.p
+        sumo.vehicle.setSpeed(EGO, (a_speed + 1.0) / 2.0 * p.max_speed)
+        light = sumo.vehicle.getNextTLS(EGO)
+        red_ahead = light[0][2] if light and light[0][3] in RED else None
+        sumo.simulationStep()
+        self.t += 1
+        for vid in sumo.simulation.getArrivedIDList():
+            if vid != EGO:
+                self._add_background(f"bg{self.n_added}")
+                self.n_added += 1
+        goal = EGO not in sumo.vehicle.getIDList()
+        blocked = EGO in sumo.simulation.getStartingTeleportIDList()
+        if goal and not blocked:
+            s = self.route.length_m
+        else:
+            s, self.speed = sumo.vehicle.getDistance(EGO), sumo.vehicle.getSpeed(EGO)
+        ds = max(0.0, s - self.s)
+        collision = any(EGO in (c.collider, c.victim) for c in sumo.simulation.getCollisions())
+        red = red_ahead is not None and ds > red_ahead
+        turn = ds * math.tan(max(-1.0, min(1.0, a_steer)) * p.max_steer) / p.wheelbase_m
+        theta = self.line.pose(self.s)[2]
+        for k in range(1, SUBSTEPS + 1):          # integrate through the step's curvature
+            theta_k = self.line.pose(self.s + ds * k / SUBSTEPS)[2]
+            self.psi += turn / SUBSTEPS - (theta_k - theta)
+            self.d += ds / SUBSTEPS * math.sin(self.psi)
+            theta = theta_k
+        self.psi += p.heading_noise * math.sqrt(ds) * float(self.rng.standard_normal())
+        self.s = s
+        invasion = abs(self.d) > p.lane_invasion_m
+        event = collision or red or invasion
+        reward = (p.speed_reward * (self.speed / p.max_speed) ** 2 - p.lane_penalty * abs(self.d)
+                  - p.event_penalty * event)
+        obs = self._observe() if not (goal or blocked) else self._last_obs
+        return StepResult(obs, reward, bool(event or goal), bool(blocked or self.t >= self.limit),
+                          ds, self.speed, collision, red, invasion, blocked, goal and not blocked)
+
+    def _observe(self) -> np.ndarray:
+        sumo, p = self.sumo, self.p
+        rng_m = p.sensing_range_m
+        x, y, theta = self.line.pose(self.s)
+        ex, ey = x - self.d * math.sin(theta), y + self.d * math.cos(theta)
+        wx, wy, _ = self.line.pose(self.s + p.lookahead_m)
+        heading = math.atan2(wy - ey, wx - ex) - (theta + self.psi)
+        heading = (heading + math.pi) % (2 * math.pi) - math.pi
+        leader = sumo.vehicle.getLeader(EGO, rng_m)
+        if leader and leader[0] and 0 <= leader[1] < rng_m:
+            gap, lead_speed = max(0.0, leader[1]), sumo.vehicle.getSpeed(leader[0])
+        else:
+            gap, lead_speed = rng_m, p.max_speed
+        light = sumo.vehicle.getNextTLS(EGO)
+        red = light[0][2] if light and light[0][3] in LIGHT_AHEAD and light[0][2] < rng_m \
+            else rng_m
+        self._last_obs = np.array([heading, self.d, self.speed, gap, lead_speed, red],
+                                  np.float32)
+        return self._last_obs
+
+    def info(self) -> dict[str, Any]:
+        return {"route": self.route.id, "route_length_m": self.route.length_m, "s": self.s,
+                "lane_offset": self.d}
+
+    def close(self) -> None:
+        if self.started:
+            with contextlib.suppress(Exception):
+                self.sumo.close()
+            self.started = False

@@ -1,0 +1,284 @@
+"""The batched NoCrash task: each slot's simulation runs in its own worker process.
+
+libsumo allows one simulation per process, so :class:`NoCrashVec` steps ``num_envs`` worker
+processes in lockstep over pipes (all step commands are sent before any reply is read, so the
+workers run in parallel). Workers are kept in a per-process pool and reused by later vecs. A
+worker that raises, dies or does not answer within ``WORKER_TIMEOUT_S`` fails its episode with
+the reason (``StepBatch.failures``) and is replaced by a fresh one. :class:`NoCrashEnv` is the
+single Gymnasium env; it runs its simulation in this process.
+"""
+
+from __future__ import annotations
+
+import atexit
+import os
+import subprocess
+import sys
+from collections.abc import Sequence
+from multiprocessing.connection import Connection
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+
+from splt_bench.errors import OptionsError
+from splt_bench.tasks.spec import TaskSpec
+from splt_bench.tasks.vector import StepBatch, StepEvents
+
+WORKER_TIMEOUT_S = 120.0
+INFRACTIONS = ("red_light", "lane_invasion", "blocked")
+
+
+def observation_space(spec: TaskSpec) -> gym.spaces.Box:
+    p = spec.params
+    r = p["sensing_range_m"]
+    low = np.array([-np.pi, -np.inf, 0.0, 0.0, 0.0, 0.0], np.float32)
+    high = np.array([np.pi, np.inf, np.inf, r, np.inf, r], np.float32)
+    return gym.spaces.Box(low, high, dtype=np.float32)
+
+
+def action_space(spec: TaskSpec) -> gym.spaces.Box:
+    return gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+
+
+def route_of(spec: TaskSpec, seed: int, options: dict[str, Any] | None) -> int:
+    """The route of an episode: ``options["route"]``, else the seed mod the route count."""
+    from splt_bench.tasks.nocrash.town import load_town
+
+    n = len(load_town(spec.params["town"]).routes)
+    options = options or {}
+    unknown = set(options) - {"route"}
+    if unknown:
+        raise OptionsError(f"{spec.id}: unknown reset option '{sorted(unknown)[0]}' "
+                           "(known: route)")
+    route = options.get("route", seed % n)
+    if not isinstance(route, int | np.integer) or not 0 <= route < n:
+        raise OptionsError(f"{spec.id}: reset option 'route' = {route!r} should be an "
+                           f"integer in [0, {n})")
+    return int(route)
+
+
+def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any]:
+    """Evaluation seed i drives route i mod 25 (100 seeds = 25 routes x 4 runs)."""
+    return {"route": route_of(spec, seed, None)}
+
+
+def serve(inbox: Connection, outbox: Connection) -> None:
+    """Worker loop: one simulation, rebuilt when the task changes."""
+    from splt_bench.tasks.nocrash.sim import NoCrashSim
+    from splt_bench.tasks.registry import get_spec
+
+    sim = None
+    while True:
+        try:
+            msg = inbox.recv()
+        except EOFError:
+            break
+        try:
+            if msg[0] == "reset":
+                _, task_id, seed, route = msg
+                if sim is None or sim.spec.id != task_id:
+                    if sim is not None:
+                        sim.close()
+                    sim = NoCrashSim(get_spec(task_id))
+                obs = sim.reset(seed, route)
+                outbox.send(("ok", obs, sim.route.length_m))
+            elif msg[0] == "step":
+                outbox.send(("ok", sim.step(msg[1])))
+            elif msg[0] == "close":
+                break
+        except Exception as e:
+            outbox.send(("error", f"{type(e).__name__}: {e}"))
+    if sim is not None:
+        sim.close()
+
+
+class _Worker:
+    """``python -m splt_bench.tasks.nocrash.vec IN OUT``: a fresh interpreter (never a fork of
+    one that may hold a simulation, and never a re-import of the caller's main script)."""
+
+    def __init__(self) -> None:
+        down_r, down_w = os.pipe()
+        up_r, up_w = os.pipe()
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "splt_bench.tasks.nocrash.vec", str(down_r), str(up_w)],
+            pass_fds=(down_r, up_w), stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+        os.close(down_r)
+        os.close(up_w)
+        self.outbox = Connection(down_w, readable=False)
+        self.inbox = Connection(up_r, writable=False)
+
+    def alive(self) -> bool:
+        return self.process.poll() is None
+
+    def send(self, *msg) -> None:
+        try:
+            self.outbox.send(msg)
+        except OSError:
+            pass                     # a dead worker: receive() reports it
+
+    def receive(self, timeout: float) -> tuple:
+        """The reply, or ("dead", reason) when the worker died or hung."""
+        try:
+            if not self.inbox.poll(timeout):
+                return ("dead", f"simulator worker hung (no reply in {timeout:.0f} s)")
+            return self.inbox.recv()
+        except (EOFError, OSError):
+            return ("dead", f"simulator worker died (exit code {self.process.poll()})")
+
+    def kill(self) -> None:
+        if self.alive():
+            self.process.kill()
+        self.process.wait(5)
+        self.outbox.close()
+        self.inbox.close()
+
+
+_POOL: list[_Worker] = []
+
+
+def _take() -> _Worker:
+    while _POOL:
+        worker = _POOL.pop()
+        if worker.alive():
+            return worker
+        worker.kill()
+    return _Worker()
+
+
+@atexit.register
+def _shutdown() -> None:
+    while _POOL:
+        worker = _POOL.pop()
+        worker.send("close")
+        worker.kill()
+
+
+class NoCrashVec:
+    """``num_envs`` NoCrash episodes in lockstep, one worker process each."""
+
+    max_envs: ClassVar[int] = os.cpu_count() or 1     # the runner batches at most this many
+
+    def __init__(self, spec: TaskSpec, num_envs: int) -> None:
+        self.spec, self.num_envs = spec, num_envs
+        self.observation_space = observation_space(spec)
+        self.action_space = action_space(spec)
+        self.workers: list[_Worker | None] = [None] * num_envs
+        self.done = np.ones(num_envs, bool)
+        self.obs = np.zeros((num_envs, spec.obs_dim), np.float32)
+        self.route_length = np.zeros(num_envs)
+        self.failed: dict[int, str] = {}
+
+    def _worker(self, slot: int) -> _Worker:
+        if self.workers[slot] is None:
+            self.workers[slot] = _take()
+        return self.workers[slot]
+
+    def _fail(self, slot: int, reason: str, dead: bool) -> None:
+        self.failed[slot], self.done[slot] = reason, True
+        if dead:
+            self.workers[slot].kill()
+            self.workers[slot] = None
+
+    def reset(self, seeds: Sequence[int],
+              options: Sequence[dict[str, Any] | None] | None = None) -> np.ndarray:
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"reset got {len(seeds)} seeds for {self.num_envs} slots")
+        options = list(options) if options is not None else [None] * self.num_envs
+        routes = [route_of(self.spec, int(s), o) for s, o in zip(seeds, options, strict=True)]
+        self.failed = {}
+        for slot, (seed, route) in enumerate(zip(seeds, routes, strict=True)):
+            self._worker(slot).send("reset", self.spec.id, int(seed), route)
+        for slot in range(self.num_envs):
+            reply = self.workers[slot].receive(WORKER_TIMEOUT_S)
+            if reply[0] == "ok":
+                self.obs[slot], self.route_length[slot] = reply[1], reply[2]
+                self.done[slot] = False
+            else:
+                self._fail(slot, f"simulator failed at reset: {reply[1]}", reply[0] == "dead")
+        return self.obs.copy()
+
+    def step(self, actions: np.ndarray) -> StepBatch:
+        n = self.num_envs
+        reward, terminated, truncated = np.zeros(n), np.zeros(n, bool), np.zeros(n, bool)
+        distance, speed = np.zeros(n), np.zeros(n)
+        collisions, goal = np.zeros(n, np.int64), np.zeros(n, bool)
+        infractions = {k: np.zeros(n, np.int64) for k in INFRACTIONS}
+        failures: dict[int, str] = {}
+        live = np.flatnonzero(~self.done)
+        for slot in live:
+            self.workers[slot].send("step", np.asarray(actions[slot], np.float64))
+        for slot in live:
+            reply = self.workers[slot].receive(WORKER_TIMEOUT_S)
+            if reply[0] != "ok":
+                self._fail(slot, f"simulator failed: {reply[1]}", reply[0] == "dead")
+                failures[slot] = self.failed[slot]
+                continue
+            r = reply[1]
+            self.obs[slot], reward[slot] = r.observation, r.reward
+            terminated[slot], truncated[slot] = r.terminated, r.truncated
+            distance[slot], speed[slot] = r.distance_m, r.speed
+            collisions[slot], goal[slot] = int(r.collision), r.goal
+            infractions["red_light"][slot] = int(r.red_light)
+            infractions["lane_invasion"][slot] = int(r.lane_invasion)
+            infractions["blocked"][slot] = int(r.blocked)
+            self.done[slot] = r.terminated or r.truncated
+        for slot, reason in self.failed.items():
+            failures.setdefault(slot, reason)
+        events = StepEvents(distance, distance.copy(), speed, collisions, infractions, goal,
+                            route_length_m=self.route_length.copy())
+        return StepBatch(self.obs.copy(), reward, terminated, truncated, events,
+                         {"route_length_m": self.route_length.copy()}, failures)
+
+    def close(self) -> None:
+        for slot, worker in enumerate(self.workers):
+            if worker is not None and worker.alive():
+                _POOL.append(worker)
+            elif worker is not None:
+                worker.kill()
+            self.workers[slot] = None
+
+
+class NoCrashEnv(gym.Env):
+    """Single-episode Gymnasium form; the simulation runs in this process.
+
+    ``reset(seed=s, options={"route": k})``; without a route, route ``s mod 25``.
+    """
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+
+    def __init__(self, spec: TaskSpec | None = None) -> None:
+        from splt_bench.tasks.nocrash.sim import NoCrashSim
+        from splt_bench.tasks.registry import get_spec
+
+        self.task = spec or get_spec("nocrash-train-v1")
+        self.sim = NoCrashSim(self.task)
+        self.observation_space = observation_space(self.task)
+        self.action_space = action_space(self.task)
+        self.finished = True
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        if seed is None:
+            seed = int(self.np_random.integers(2**31))
+        obs = self.sim.reset(seed, route_of(self.task, seed, options))
+        self.finished = False
+        return obs, self.sim.info()
+
+    def step(self, action):
+        if self.finished:
+            raise RuntimeError("step() called on a finished episode; call reset() first")
+        r = self.sim.step(np.asarray(action, np.float64).reshape(2))
+        self.finished = r.terminated or r.truncated
+        info = {**self.sim.info(), "distance_m": r.distance_m, "speed": r.speed,
+                "collision": r.collision, "red_light": r.red_light,
+                "lane_invasion": r.lane_invasion, "blocked": r.blocked, "goal": r.goal}
+        return r.observation, r.reward, r.terminated, r.truncated, info
+
+    def close(self) -> None:
+        self.sim.close()
+
+
+if __name__ == "__main__":
+    serve(Connection(int(sys.argv[1]), writable=False), Connection(int(sys.argv[2]),
+                                                                   readable=False))
