@@ -105,3 +105,59 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
         ms = _median_ms(update, train_updates)
         figures[f"train_samples_per_s_{name}"] = round(batch_size / (ms / 1000))
     return figures
+
+
+def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6) -> dict[str, Any]:
+    """NoCrash env steps/s against raw libsumo steps/s on the same scenarios, in this process.
+
+    Each scenario (seed i, route i) is driven once through the env by the autopilot, and once
+    raw: the same reset, then per step only the recorded speed command, ``simulationStep`` and
+    the re-insertion of arrived background cars (what keeps the scenario the same). Only the
+    step calls are timed (resets and the agent are not).
+    """
+    from splt_bench.oracles.nocrash import autopilot
+    from splt_bench.tasks.nocrash.sim import EGO, NoCrashSim
+
+    spec = get_spec(task_id)
+    sim, policy = NoCrashSim(spec), autopilot(spec)
+    env_time = raw_time = 0.0
+    env_steps = raw_steps = 0
+    try:
+        for i in range(episodes):
+            obs = sim.reset(i, i % len(sim.town.routes))
+            policy.reset_batch(spec, [i])
+            speeds = []
+            while True:
+                action = policy.act_batch(obs[None], np.ones(1, bool)).actions[0]
+                speeds.append((float(action[0]) + 1.0) / 2.0 * sim.p.max_speed)
+                started = time.perf_counter()
+                result = sim.step(action)
+                env_time += time.perf_counter() - started
+                obs = result.observation
+                if result.terminated or result.truncated:
+                    break
+            env_steps += len(speeds)
+            sim.reset(i, i % len(sim.town.routes))
+            sumo, vehicle, simulation = sim.sumo, sim.sumo.vehicle, sim.sumo.simulation
+            started = time.perf_counter()
+            arrived = False
+            for v in speeds:
+                if arrived:
+                    break
+                vehicle.setSpeed(EGO, v)
+                sumo.simulationStep()
+                for vid in simulation.getArrivedIDList():
+                    if vid == EGO:
+                        arrived = True
+                    else:
+                        sim._add_background(f"bg{sim.n_added}")
+                        sim.n_added += 1
+                raw_steps += 1
+            raw_time += time.perf_counter() - started
+    finally:
+        sim.close()
+    env_rate, raw_rate = env_steps / env_time, raw_steps / raw_time
+    return {"task": task_id, "episodes": episodes, "env_steps": env_steps,
+            "env_steps_per_s": round(env_rate), "raw_steps": raw_steps,
+            "raw_steps_per_s": round(raw_rate), "ratio": round(env_rate / raw_rate, 3),
+            "env_overhead_pct": round(100 * (raw_rate / env_rate - 1), 1)}

@@ -256,6 +256,19 @@ def bench_planner(
     _report(run(), json_file)
 
 
+@bench_app.command("nocrash")
+@_errors
+def bench_nocrash(
+    task: Annotated[str, typer.Option(help="a NoCrash task id")] = "nocrash-train-v1",
+    episodes: Annotated[int, typer.Option(help="scenarios (seed i, route i)")] = 6,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+) -> None:
+    """NoCrash env steps/s against raw libsumo steps/s on the same scenarios."""
+    from splt_bench.bench import bench_nocrash as run
+
+    _report(run(task, episodes), json_file)
+
+
 def _report(figures: dict, json_file: Path | None) -> None:
     for key, value in figures.items():
         out.print(f"{key:>28}: {value}", highlight=False)

@@ -6,7 +6,8 @@
 Per town: ``<town>.net.xml`` (netgenerate; one lane per direction, 40 km/h, traffic lights at
 the junctions with >= 3 incoming roads, one green phase per approach), ``<town>.rou.xml`` (the
 vehicle types and a pool of 600 background routes) and ``<town>.routes.json`` (25 ego routes,
-shortest paths of 500-1200 m with at least 4 edges, each with its centreline: a car driven
+shortest paths of 500-1200 m with at least 4 edges whose smoothed turns have radii of at least
+5 m, each with its centreline: a car driven
 along it in an empty SUMO run, sampled every 2 m as [odometer, x, y] in decimetres; the route
 length is that run's odometer, junctions included). The netgenerate header, which holds a
 timestamp and the output path, is replaced by a fixed one, so a rebuild gives the same bytes.
@@ -39,6 +40,7 @@ TOWNS = {
 }
 ROUTE_SEED = {"town01": 101, "town02": 202}
 EGO_ROUTES, EGO_MIN_M, EGO_MAX_M, EGO_MIN_EDGES = 25, 500.0, 1200.0, 4
+EGO_CANDIDATES, MIN_RADIUS_M = 100, 5.0   # keep routes whose smoothed turns a car can drive
 BACKGROUND_ROUTES, BACKGROUND_MIN_M = 600, 300.0
 FIRST_EDGE_MIN_M = 40.0     # room to insert the ego on a cleared first edge
 VTYPES = """    <vType id="background" sigma="0.5" speedDev="0.1" length="4.5" minGap="2.5"/>
@@ -121,12 +123,21 @@ def centrelines(net_file: Path, rou_file: Path, routes: list[dict]) -> None:
         libsumo.close()
 
 
+def min_radius(route: dict) -> float:
+    """Smallest turn radius of the centreline as splt-bench loads it (smoothed)."""
+    from splt_bench.tasks.nocrash.town import _route
+
+    line = _route({"id": "", **route})
+    turn = np.abs(np.diff(line.heading)) / np.diff(line.s)
+    return float(1.0 / max(turn.max(), 1e-9))
+
+
 def build_routes(town: str, net_file: Path, rou_file: Path, json_file: Path) -> None:
     import sumolib
 
     net = sumolib.net.readNet(str(net_file))
     rng = np.random.default_rng(ROUTE_SEED[town])
-    ego = _routes(net, rng, EGO_ROUTES, lambda p, n: (
+    ego = _routes(net, rng, EGO_CANDIDATES, lambda p, n: (
         EGO_MIN_M <= n <= EGO_MAX_M and len(p) >= EGO_MIN_EDGES
         and p[0].getLength() >= FIRST_EDGE_MIN_M))
     background = _routes(net, rng, BACKGROUND_ROUTES, lambda p, n: n >= BACKGROUND_MIN_M)
@@ -138,6 +149,9 @@ def build_routes(town: str, net_file: Path, rou_file: Path, json_file: Path) -> 
     lines.append("</routes>")
     rou_file.write_text("\n".join(lines) + "\n")
     centrelines(net_file, rou_file, ego)
+    ego = [r for r in ego if min_radius(r) >= MIN_RADIUS_M][:EGO_ROUTES]
+    if len(ego) < EGO_ROUTES:
+        raise RuntimeError(f"{town}: only {len(ego)} drivable ego routes")
     doc = {"town": town, "net": net_file.name, "routes": [
         {"id": f"{town}-r{i:02d}", **r} for i, r in enumerate(ego)]}
     text = json.dumps(doc, indent=1)

@@ -32,7 +32,6 @@ EGO = "ego"
 OBS_NAMES = ("heading_error", "lane_offset", "speed", "leader_gap", "leader_speed",
              "red_light_distance")
 RED = frozenset("rR")
-SUBSTEPS = 4
 LIGHT_AHEAD = frozenset("rRyY")    # the observation reports red and yellow lights
 
 
@@ -76,13 +75,18 @@ class _Centreline:
         self.s, self.x, self.y = route.s.tolist(), route.x.tolist(), route.y.tolist()
         self.h = route.heading.tolist()
 
-    def pose(self, s: float) -> tuple[float, float, float]:
+    def _at(self, s: float) -> tuple[int, float]:
         k = min(max(bisect_right(self.s, s) - 1, 0), len(self.s) - 2)
-        s0, s1 = self.s[k], self.s[k + 1]
-        f = min(max((s - s0) / (s1 - s0), 0.0), 1.0)
+        return k, min(max((s - self.s[k]) / (self.s[k + 1] - self.s[k]), 0.0), 1.0)
+
+    def point(self, s: float) -> tuple[float, float]:
+        k, f = self._at(s)
         return (self.x[k] + f * (self.x[k + 1] - self.x[k]),
-                self.y[k] + f * (self.y[k + 1] - self.y[k]),
-                self.h[k] + f * (self.h[k + 1] - self.h[k]))
+                self.y[k] + f * (self.y[k + 1] - self.y[k]))
+
+    def heading(self, s: float) -> float:
+        k, f = self._at(s)
+        return self.h[k] + f * (self.h[k + 1] - self.h[k])
 
 
 @dataclass
@@ -144,6 +148,8 @@ class NoCrashSim:
         self.limit = self.timeout_steps(route)
         self.t, self.d, self.psi, self.speed = 0, 0.0, 0.0, 0.0
         self.s = sumo.vehicle.getDistance(EGO)
+        self.min_gap = sumo.vehicle.getMinGap(EGO)
+        self.theta = self.line.heading(self.s)
         return self._observe()
 
     def _add_background(self, vid: str) -> None:
@@ -177,30 +183,33 @@ class NoCrashSim:
     def _step(self, a_speed: float, a_steer: float) -> StepResult:
         sumo, p = self.sumo, self.p
         sumo.vehicle.setSpeed(EGO, (a_speed + 1.0) / 2.0 * p.max_speed)
-        light = sumo.vehicle.getNextTLS(EGO)
+        light = self._light                       # read by the last observation
         red_ahead = light[0][2] if light and light[0][3] in RED else None
         sumo.simulationStep()
         self.t += 1
+        goal = False
         for vid in sumo.simulation.getArrivedIDList():
-            if vid != EGO:
+            if vid == EGO:
+                goal = True
+            else:
                 self._add_background(f"bg{self.n_added}")
                 self.n_added += 1
-        goal = EGO not in sumo.vehicle.getIDList()
-        blocked = EGO in sumo.simulation.getStartingTeleportIDList()
-        if goal and not blocked:
+        blocked = not goal and EGO in sumo.simulation.getStartingTeleportIDList()
+        if goal:
             s = self.route.length_m
+        elif blocked:                    # SUMO teleports a jammed ego: the episode ends
+            s, self.speed = self.s, 0.0
         else:
             s, self.speed = sumo.vehicle.getDistance(EGO), sumo.vehicle.getSpeed(EGO)
         ds = max(0.0, s - self.s)
         collision = any(EGO in (c.collider, c.victim) for c in sumo.simulation.getCollisions())
         red = red_ahead is not None and ds > red_ahead
         turn = ds * math.tan(max(-1.0, min(1.0, a_steer)) * p.max_steer) / p.wheelbase_m
-        theta = self.line.pose(self.s)[2]
-        for k in range(1, SUBSTEPS + 1):          # integrate through the step's curvature
-            theta_k = self.line.pose(self.s + ds * k / SUBSTEPS)[2]
-            self.psi += turn / SUBSTEPS - (theta_k - theta)
-            self.d += ds / SUBSTEPS * math.sin(self.psi)
-            theta = theta_k
+        theta0, line = self.theta, self.line
+        theta_mid, self.theta = line.heading(self.s + ds / 2), line.heading(s)
+        # midpoint rule through the step's curvature
+        self.d += ds * math.sin(self.psi + turn / 2 - (theta_mid - theta0))
+        self.psi += turn - (self.theta - theta0)
         self.psi += p.heading_noise * math.sqrt(ds) * float(self.rng.standard_normal())
         self.s = s
         invasion = abs(self.d) > p.lane_invasion_m
@@ -209,22 +218,24 @@ class NoCrashSim:
                   - p.event_penalty * event)
         obs = self._observe() if not (goal or blocked) else self._last_obs
         return StepResult(obs, reward, bool(event or goal), bool(blocked or self.t >= self.limit),
-                          ds, self.speed, collision, red, invasion, blocked, goal and not blocked)
+                          ds, self.speed, collision, red, invasion, blocked, goal)
 
     def _observe(self) -> np.ndarray:
         sumo, p = self.sumo, self.p
         rng_m = p.sensing_range_m
-        x, y, theta = self.line.pose(self.s)
+        (x, y), theta = self.line.point(self.s), self.theta
         ex, ey = x - self.d * math.sin(theta), y + self.d * math.cos(theta)
-        wx, wy, _ = self.line.pose(self.s + p.lookahead_m)
+        wx, wy = self.line.point(self.s + p.lookahead_m)
         heading = math.atan2(wy - ey, wx - ex) - (theta + self.psi)
         heading = (heading + math.pi) % (2 * math.pi) - math.pi
         leader = sumo.vehicle.getLeader(EGO, rng_m)
-        if leader and leader[0] and 0 <= leader[1] < rng_m:
-            gap, lead_speed = max(0.0, leader[1]), sumo.vehicle.getSpeed(leader[0])
+        # SUMO reports the gap minus the ego's minGap; the observation is the bumper gap
+        if leader and leader[0] and leader[1] + self.min_gap < rng_m:
+            gap = max(0.0, leader[1] + self.min_gap)
+            lead_speed = sumo.vehicle.getSpeed(leader[0])
         else:
             gap, lead_speed = rng_m, p.max_speed
-        light = sumo.vehicle.getNextTLS(EGO)
+        light = self._light = sumo.vehicle.getNextTLS(EGO)
         red = light[0][2] if light and light[0][3] in LIGHT_AHEAD and light[0][2] < rng_m \
             else rng_m
         self._last_obs = np.array([heading, self.d, self.speed, gap, lead_speed, red],

@@ -15,7 +15,10 @@ from splt_bench.resources import tasks_dir
 
 @dataclass(frozen=True)
 class Route:
-    """An ego route and its centreline sampled by odometer ``s`` (m): x, y, heading (rad)."""
+    """An ego route and its centreline sampled by odometer ``s`` (m): x, y, heading (rad).
+
+    The centreline is SUMO's path smoothed by a Gaussian of ``SMOOTHING_M``, so junction turns
+    have radii a car can drive (SUMO's own corners reach 3 m)."""
 
     id: str
     edges: tuple[str, ...]
@@ -24,11 +27,6 @@ class Route:
     x: np.ndarray
     y: np.ndarray
     heading: np.ndarray             # unwrapped, so it can be interpolated
-
-    def pose(self, s: float) -> tuple[float, float, float]:
-        """Centreline point and heading at odometer ``s`` (clamped to the route)."""
-        return (float(np.interp(s, self.s, self.x)), float(np.interp(s, self.s, self.y)),
-                float(np.interp(s, self.s, self.heading)))
 
 
 @dataclass(frozen=True)
@@ -40,9 +38,22 @@ class Town:
     background_routes: int
 
 
+SMOOTHING_M = 4.0    # std of the Gaussian that rounds SUMO's sharp junction corners
+
+
+def _smooth(values: np.ndarray, step_m: float) -> np.ndarray:
+    sigma = SMOOTHING_M / step_m
+    offsets = np.arange(-int(3 * sigma), int(3 * sigma) + 1)
+    kernel = np.exp(-0.5 * (offsets / sigma) ** 2)
+    padded = np.pad(values, len(offsets) // 2, mode="edge")
+    return np.convolve(padded, kernel / kernel.sum(), mode="valid")
+
+
 def _route(raw: dict) -> Route:
     path = np.asarray(raw["path"], np.float64) / 10.0                  # decimetres -> m
     s, x, y = path.T
+    step = float(np.median(np.diff(s)))
+    x, y = _smooth(x, step), _smooth(y, step)
     heading = np.arctan2(np.diff(y), np.diff(x))
     heading = np.unwrap(np.append(heading, heading[-1]))
     return Route(raw["id"], tuple(raw["edges"]), float(raw["length_m"]), s, x, y, heading)
