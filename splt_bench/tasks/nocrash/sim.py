@@ -162,9 +162,11 @@ class NoCrashSim:
         sumo.route.add(EGO, list(edges))
         sumo.vehicle.add(EGO, EGO, typeID="ego", departPos="base", departSpeed="0",
                          arrivalPos="max")
-        for _ in range(50):
-            for vid in sumo.edge.getLastStepVehicleIDs(edges[0]):
-                if vid != EGO:
+        junction = f":{sumo.edge.getFromJunction(edges[0])}_"
+        for _ in range(50):     # a free spawn point: clear the first edge and the junction before
+            for vid in sumo.vehicle.getIDList():
+                road = sumo.vehicle.getRoadID(vid)
+                if vid != EGO and (road == edges[0] or road.startswith(junction)):
                     sumo.vehicle.remove(vid)
             sumo.simulationStep()
             if EGO in sumo.vehicle.getIDList():
