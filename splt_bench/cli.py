@@ -182,7 +182,7 @@ def demo(
 @app.command()
 @_errors
 def train(
-    model: Annotated[str, typer.Argument(help="model kind: splt, bc, dt or iql")],
+    model: Annotated[str, typer.Argument(help="model kind: splt, bc, dt, tt or iql")],
     dataset: Annotated[Path, typer.Option(help="dataset folder")],
     out_dir: Annotated[Path, typer.Option("--out", help="checkpoint folder")],
     seed: Annotated[int, typer.Option(help="training seed")] = 0,

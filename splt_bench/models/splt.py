@@ -50,7 +50,7 @@ class SPLTConfig(SequenceModelConfig):
 # Reference values per task family (splt-model.md, section 9).
 TASK_DEFAULTS = {
     "brake_or_go": dict(n_w=2, n_pi=3, beta=1e-3, history=5, horizon=5),
-    "sumo": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
+    "nocrash": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
     "highway": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
 }
 

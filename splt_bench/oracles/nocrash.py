@@ -25,6 +25,7 @@ PRESETS = {"desired_speed": (7.0, 11.11),   # m/s
            "stop_decel": (2.0, 3.0),        # m/s^2 it is willing to use to stop for a light
            "lateral_accel": (1.5, 4.0)}     # m/s^2 in turns
 LIGHT_MARGIN_M = 2.0
+STOP_SPEED = 0.5                            # m/s: below this target the autopilot brakes fully
 MAX_DECEL = 4.5                             # the ego vType's braking limit in SUMO
 
 
@@ -91,6 +92,7 @@ class AutopilotPolicy:
         action = np.stack([2 * target / self.max_speed - 1, steer / self.max_steer], axis=1)
         if self.noise > 0:
             action += self.noise * np.stack([r.standard_normal(2) for r in self.rngs])
+            action[target < STOP_SPEED, 0] = -1.0      # a stop is a stop, noise or not
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 

@@ -35,6 +35,12 @@ BACKENDS: dict[str, Backend] = {
         eval_options="splt_bench.tasks.nocrash.vec:eval_options",
         oracle="splt_bench.oracles.nocrash",
     ),
+    "highway": Backend(
+        env="splt_bench.tasks.highway.vec:HighwayLeaderboardEnv",
+        vec="splt_bench.tasks.highway.vec:HighwayVec",
+        eval_options="splt_bench.tasks.highway.vec:eval_options",
+        oracle="splt_bench.oracles.highway",
+    ),
     "brake_or_go": Backend(
         env="splt_bench.tasks.brake_or_go:BrakeOrGoEnv",
         vec="splt_bench.tasks.brake_or_go:BrakeOrGoVec",
