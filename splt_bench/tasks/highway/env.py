@@ -14,7 +14,7 @@ Events per step: a collision (the ego's ``crashed`` flag turning on), leaving th
 (``off_road``, ends the episode), a lane departure (straddling a lane marking, the car's body
 more than ``straddle_offset_m`` off its lane centre, for longer than ``straddle_s``; counted once
 per stretch) and speeding (forward speed above ``speeding_factor`` x the limit; once per
-stretch). Progress is the ego's advance along the road; the goal is ``route_length_m`` of it.
+stretch). Progress is the ego's advance along the road; the goal is the spec's ``route_length_m``.
 """
 
 from __future__ import annotations
@@ -124,7 +124,7 @@ class TaskHighwayEnv(HighwayEnv):
         fast_now = forward > p["speeding_factor"] * p["speed_limit"]
         speeding = fast_now and not self.speeding_now
         self.speeding_now = fast_now
-        goal = self.x - self.x0 >= p["route_length_m"]
+        goal = self.x - self.x0 >= self.task.route_length_m
         reward = (forward / p["speed_limit"]
                   - p["event_penalty"] * (collision or off_road))
         terminated = bool(ego.crashed or off_road or goal)

@@ -21,7 +21,7 @@ PARAMETERS = {"TIME_WANTED": (0.8, 2.2),                 # s
 DESIRED_SPEED = (18.0, 32.0)   # m/s; IDM clips it to the 30 m/s limit
 SPEED_CHANGE_RATE = 0.05       # per s: a new desired speed
 CUT_IN_RATE = 0.05             # per s: an impulsive lane change
-CUT_IN_MIN_GAP = 3.0           # m behind: the one safety check of an impulsive lane change
+CUT_IN_MIN_GAP = 3.0           # m of bumper gap to the target lane's front and rear cars
 
 
 class StochasticIDMVehicle(IDMVehicle):
@@ -47,7 +47,8 @@ class StochasticIDMVehicle(IDMVehicle):
             sides = self.road.network.side_lanes(self.lane_index)
             if sides:
                 lane = sides[int(rng.integers(len(sides)))]
-                _, rear = self.road.neighbour_vehicles(self, lane)
-                gap = self.lane_distance_to(rear, self.road.network.get_lane(lane))
-                if rear is None or gap < -(CUT_IN_MIN_GAP + self.LENGTH):
+                target = self.road.network.get_lane(lane)
+                clear = CUT_IN_MIN_GAP + self.LENGTH
+                if all(other is None or abs(self.lane_distance_to(other, target)) > clear
+                       for other in self.road.neighbour_vehicles(self, lane)):
                     self.target_lane_index = lane

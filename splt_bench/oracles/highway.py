@@ -1,0 +1,142 @@
+"""IDM + MOBIL autopilots for the highway task, driving from the 8-sector observation.
+
+Longitudinal: IDM on the front sector (or the speed limit on an empty lane). Lateral: a lane
+change (MOBIL-like) when the left or right lane's front car allows an IDM acceleration higher
+by ``min_gain``, nobody is alongside there, and the new follower would not have to brake harder
+than ``max_braking_imposed``; then lane keeping towards the target lane's centre (a PD on the
+lateral offset and heading error through the bicycle model). After a change, the next one waits
+``lane_change_delay``. The aggressiveness ``g`` in [0, 1] moves every parameter linearly from the
+cautious preset to the aggressive one (the reference's table: headway 2.0 -> 0.4 s, ...).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from splt_bench.harness.agents import BatchAction
+from splt_bench.tasks.highway.observation import SECTORS
+from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
+
+#                          cautious, aggressive
+PRESETS = {"headway_s": (2.0, 0.4),
+           "min_gap_m": (6.0, 1.5),              # bumper gap at standstill
+           "comfort_accel": (2.0, 4.0),
+           "comfort_decel": (3.0, 5.0),
+           "min_gain": (0.6, 0.05),              # m/s^2 of IDM acceleration a change must win
+           "max_braking_imposed": (1.0, 5.0),
+           "lane_change_delay_s": (1.5, 0.5),
+           "desired_speed": (24.0, 33.0)}
+DELTA, WHEELBASE = 4.0, 5.0
+K_LATERAL, K_HEADING = 0.08, 0.9      # lane keeping: rad per m of offset, rad per rad
+MAX_HEADING = 0.12                    # rad relative to the lane while changing lanes
+S = {name: 7 + 4 * k for k, name in enumerate(SECTORS)}   # offset of each sector's features
+
+
+def preset(g: np.ndarray) -> dict[str, np.ndarray]:
+    g = np.clip(np.asarray(g, np.float64), 0.0, 1.0)
+    return {k: lo + g * (hi - lo) for k, (lo, hi) in PRESETS.items()}
+
+
+def idm(speed, gap, lead_speed, present, p) -> np.ndarray:
+    s_star = p["min_gap_m"] + np.maximum(0.0, speed * p["headway_s"] + speed * (
+        speed - lead_speed) / (2 * np.sqrt(p["comfort_accel"] * p["comfort_decel"])))
+    free = 1 - (speed / p["desired_speed"]) ** DELTA
+    interaction = np.where(present, (s_star / np.maximum(gap, 0.1)) ** 2, 0.0)
+    return p["comfort_accel"] * (free - interaction)
+
+
+class AutopilotPolicy:
+    batched = True
+
+    def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
+                 noise: float = 0.0) -> None:
+        if aggressiveness is not None and not 0.0 <= aggressiveness <= 1.0:
+            raise ValueError(f"aggressiveness = {aggressiveness!r} should be in [0, 1]")
+        if not np.isfinite(noise) or noise < 0:
+            raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
+        p = spec.params
+        self.max_accel, self.max_steer = p["max_accel"], p["max_steer"]
+        self.limit, self.dt = p["speed_limit"], spec.dt
+        self.fixed, self.noise = aggressiveness, noise
+        self.preset_g: np.ndarray | None = None
+
+    def configure(self, g: np.ndarray, noise_rngs: Sequence[np.random.Generator]) -> None:
+        """Per-episode aggressiveness and noise streams for data collection (consumed in order
+        by the following ``reset_batch`` calls)."""
+        self.preset_g, self.queue, self.offset = np.asarray(g, np.float64), list(noise_rngs), 0
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        n = len(seeds)
+        if self.preset_g is not None:
+            self.g = self.preset_g[self.offset:self.offset + n]
+            self.rngs = self.queue[self.offset:self.offset + n]
+            self.offset += n
+        else:
+            self.g = np.full(n, 0.5 if self.fixed is None else self.fixed)
+            self.rngs = [np.random.default_rng([s, 3]) for s in seeds]
+        self.p = preset(self.g)
+        self.target_lane: np.ndarray | None = None
+        self.cooldown = np.zeros(n)
+
+    def _sector(self, o: np.ndarray, name: str):
+        k = S[name]
+        return o[:, k] > 0.5, o[:, k + 1], o[:, k + 3]             # present, gap, speed
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
+        o, p = observations.astype(np.float64), self.p
+        speed, forward, offset, heading = o[:, 0], o[:, 1], o[:, 2], o[:, 3]
+        lane, lanes = o[:, 4], o[:, 5]
+        if self.target_lane is None:
+            self.target_lane = lane.copy()
+        present, gap, lead = self._sector(o, "F")
+        acc_here = idm(forward, gap, lead, present, p)
+        self.cooldown = np.maximum(0.0, self.cooldown - self.dt)
+        settled = (self.target_lane == lane) & (np.abs(offset) < 0.5) & (self.cooldown == 0)
+        best_gain = np.zeros(len(o))
+        for side, step in (("L", -1), ("R", 1)):
+            front_p, front_gap, front_v = self._sector(o, "F" + side)
+            back_p, back_gap, back_v = self._sector(o, "B" + side)
+            along = o[:, S[side]] > 0.5
+            exists = (lane + step >= 0) & (lane + step <= lanes - 1)
+            gain = idm(forward, front_gap, front_v, front_p, p) - acc_here
+            # the new follower's IDM deceleration behind us (with the cautious preset's s0)
+            follower = idm(back_v, back_gap, forward, np.ones(len(o), bool), p)
+            safe = ~along & (~back_p | (follower > -p["max_braking_imposed"]))
+            go = settled & exists & safe & (gain > p["min_gain"]) & (gain > best_gain)
+            self.target_lane = np.where(go, lane + step, self.target_lane)
+            self.cooldown = np.where(go, p["lane_change_delay_s"], self.cooldown)
+            best_gain = np.where(go, gain, best_gain)
+        accel = np.clip(acc_here, -self.max_accel, self.max_accel)
+        target_offset = (self.target_lane - lane) * 4.0                # m, lane width 4
+        error = target_offset - offset
+        heading_ref = np.clip(K_LATERAL * error, -MAX_HEADING, MAX_HEADING)
+        yaw_rate = K_HEADING * (heading_ref - heading) / self.dt * 0.2
+        steer = np.arctan(WHEELBASE * yaw_rate / np.maximum(speed, 1.0))
+        action = np.stack([accel / self.max_accel, steer / self.max_steer], axis=1)
+        if self.noise > 0:
+            action += self.noise * np.stack([r.standard_normal(2) for r in self.rngs])
+        return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
+
+
+def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
+              noise: float = 0.0) -> AutopilotPolicy:
+    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
+    return AutopilotPolicy(spec, aggressiveness, noise)
+
+
+def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
+                   oracle_rngs: Sequence[np.random.Generator],
+                   noise_rngs: Sequence[np.random.Generator]
+                   ) -> tuple[AutopilotPolicy, list[dict[str, Any]]]:
+    p = recipe.params
+    g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
+                  for rng in oracle_rngs])
+    policy = AutopilotPolicy(spec, noise=p["action_noise"])
+    policy.configure(g, noise_rngs)
+    return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]
+
+
+EXPERT = {"aggressiveness": 0.5}
