@@ -161,3 +161,52 @@ def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6) -> dict[
             "env_steps_per_s": round(env_rate), "raw_steps": raw_steps,
             "raw_steps_per_s": round(raw_rate), "ratio": round(env_rate / raw_rate, 3),
             "env_overhead_pct": round(100 * (raw_rate / env_rate - 1), 1)}
+
+
+def _world_digest(env) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for v in env.road.vehicles:
+        h.update(np.asarray([*v.position, v.heading, v.speed, float(v.crashed)]).tobytes())
+    return h.hexdigest()
+
+
+def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
+    """highway-leaderboard-v1 against stock highway-env on the same scenarios, in one run.
+
+    Stock: highway-env's ``Road`` and its ``Kinematics`` observation, with the task's config
+    (vehicles, traffic model, frequencies, continuous actions). The task: ``FastRoad`` and the
+    8-sector observation. Each scenario (seed i) is driven by the autopilot on the task; stock
+    replays the same actions, and the world (every vehicle's position, heading, speed, crash
+    flag) is compared after every step, so both simulate the same traffic.
+    """
+    from splt_bench.oracles.highway import autopilot
+    from splt_bench.tasks.highway.env import TaskHighwayEnv
+
+    spec = get_spec("highway-leaderboard-v1")
+    task_env, stock_env = TaskHighwayEnv(spec, fast=True), TaskHighwayEnv(spec, fast=False)
+    policy = autopilot(spec)
+    task_time = stock_time = 0.0
+    done_steps, mismatches = 0, 0
+    for i in range(episodes):
+        obs = task_env.task_reset(i)
+        stock_env.task_reset(i)
+        policy.reset_batch(spec, [i])
+        for _ in range(steps):
+            action = policy.act_batch(obs[None], np.ones(1, bool)).actions[0]
+            started = time.perf_counter()
+            result = task_env.task_step(action)
+            task_time += time.perf_counter() - started
+            started = time.perf_counter()
+            stock_env.task_step(action)
+            stock_time += time.perf_counter() - started
+            done_steps += 1
+            mismatches += _world_digest(task_env) != _world_digest(stock_env)
+            obs = result.observation
+            if result.terminated or result.truncated:
+                break
+    task_rate, stock_rate = done_steps / task_time, done_steps / stock_time
+    return {"episodes": episodes, "steps": done_steps, "vehicles": spec.params["vehicles"] + 1,
+            "task_steps_per_s": round(task_rate, 1), "stock_steps_per_s": round(stock_rate, 1),
+            "ratio": round(task_rate / stock_rate, 2), "world_mismatches": mismatches}

@@ -269,6 +269,18 @@ def bench_nocrash(
     _report(run(task, episodes), json_file)
 
 
+@bench_app.command("highway")
+@_errors
+def bench_highway(
+    episodes: Annotated[int, typer.Option(help="scenarios (seed i)")] = 3,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+) -> None:
+    """highway-leaderboard-v1 steps/s against stock highway-env on the same scenarios."""
+    from splt_bench.bench import bench_highway as run
+
+    _report(run(episodes), json_file)
+
+
 def _report(figures: dict, json_file: Path | None) -> None:
     for key, value in figures.items():
         out.print(f"{key:>28}: {value}", highlight=False)
