@@ -122,7 +122,7 @@ def test_collision_and_off_road_end_the_episode(spec):
     env = TaskHighwayEnv(spec)
     env.task_reset(6)
     ego = env.vehicle
-    blocker = [v for v in env.road.vehicles if v is not ego][0]
+    blocker = next(v for v in env.road.vehicles if v is not ego)
     blocker.position = ego.position + np.array([6.0, 0.0])
     blocker.speed, blocker.target_speed = 0.0, 0.0
     blocker.heading = ego.heading

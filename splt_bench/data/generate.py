@@ -25,8 +25,8 @@ from tqdm import tqdm
 
 from splt_bench.data import schema
 from splt_bench.errors import DatasetError
-from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.harness.metrics import route_completion
+from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.seeding import episode_streams
 from splt_bench.tasks.registry import backend, get_spec, resolve

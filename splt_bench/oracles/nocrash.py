@@ -1,10 +1,11 @@
 """TTC-based autopilots for the NoCrash task (the paper's data autopilots, in SUMO).
 
-Speed: track a desired speed, slow down in turns (lateral acceleration limit), keep a time headway to the leader (``v <= (gap - s0) / T``),
-brake to a stop when the time to collision drops under a threshold, and stop for a red or
-yellow light when it can stop comfortably. Steering: pure pursuit on the observed heading error
-to the look-ahead point. Each episode draws an aggressiveness ``g`` in [0, 1] that moves every
-parameter linearly from the cautious preset (g = 0) to the aggressive one (g = 1).
+Speed: track a desired speed, slow down in turns (lateral acceleration limit), keep a time
+headway to the leader (``v <= (gap - s0) / T``), brake to a stop when the time to collision
+drops under a threshold, and stop for a red or yellow light when it can stop comfortably.
+Steering: pure pursuit on the observed heading error to the look-ahead point. Each episode
+draws an aggressiveness ``g`` in [0, 1] that moves every parameter linearly from the cautious
+preset (g = 0) to the aggressive one (g = 1).
 """
 
 from __future__ import annotations

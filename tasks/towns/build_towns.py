@@ -82,7 +82,7 @@ def _routes(net, rng: np.random.Generator, count: int, accept) -> list[dict]:
         if tries > 200 * count:
             raise RuntimeError(f"found only {len(routes)} of {count} routes")
         a, b = rng.choice(len(edges), size=2, replace=False)
-        path, cost = net.getShortestPath(edges[a], edges[b])
+        path, _ = net.getShortestPath(edges[a], edges[b])
         if path is None:
             continue
         ids = tuple(e.getID() for e in path)

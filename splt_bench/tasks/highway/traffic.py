@@ -6,7 +6,6 @@ seed replays the traffic exactly.
 
 from __future__ import annotations
 
-import numpy as np
 from highway_env.vehicle.behavior import IDMVehicle
 
 #                  per-vehicle range at creation

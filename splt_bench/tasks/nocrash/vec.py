@@ -11,6 +11,7 @@ single Gymnasium env; it runs its simulation in this process.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import os
 import subprocess
 import sys
@@ -112,10 +113,8 @@ class _Worker:
         return self.process.poll() is None
 
     def send(self, *msg) -> None:
-        try:
+        with contextlib.suppress(OSError):     # a dead worker: receive() reports it
             self.outbox.send(msg)
-        except OSError:
-            pass                     # a dead worker: receive() reports it
 
     def receive(self, timeout: float) -> tuple:
         """The reply, or ("dead", reason) when the worker died or hung."""
@@ -157,7 +156,9 @@ def _shutdown() -> None:
 class NoCrashVec:
     """``num_envs`` NoCrash episodes in lockstep, one worker process each."""
 
-    max_envs: ClassVar[int] = os.cpu_count() or 1     # the runner batches at most this many
+    # the runner batches at most this many: more workers than cores still pays, because a
+    # batched agent decides for all of them in one call
+    max_envs: ClassVar[int] = 8
 
     def __init__(self, spec: TaskSpec, num_envs: int) -> None:
         self.spec, self.num_envs = spec, num_envs
