@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from splt_bench.harness.agents import BatchAction
+from splt_bench.oracles.presets import PresetAutopilot, mix_dataset_policy
 from splt_bench.tasks.highway.observation import SECTORS
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
@@ -35,11 +36,6 @@ MAX_HEADING = 0.12                    # rad relative to the lane while changing 
 S = {name: 7 + 4 * k for k, name in enumerate(SECTORS)}   # offset of each sector's features
 
 
-def preset(g: np.ndarray) -> dict[str, np.ndarray]:
-    g = np.clip(np.asarray(g, np.float64), 0.0, 1.0)
-    return {k: lo + g * (hi - lo) for k, (lo, hi) in PRESETS.items()}
-
-
 def idm(speed, gap, lead_speed, present, p) -> np.ndarray:
     s_star = p["min_gap_m"] + np.maximum(0.0, speed * p["headway_s"] + speed * (
         speed - lead_speed) / (2 * np.sqrt(p["comfort_accel"] * p["comfort_decel"])))
@@ -48,38 +44,21 @@ def idm(speed, gap, lead_speed, present, p) -> np.ndarray:
     return p["comfort_accel"] * (free - interaction)
 
 
-class AutopilotPolicy:
-    batched = True
+class AutopilotPolicy(PresetAutopilot):
+    PRESETS = PRESETS
 
     def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
                  noise: float = 0.0) -> None:
-        if aggressiveness is not None and not 0.0 <= aggressiveness <= 1.0:
-            raise ValueError(f"aggressiveness = {aggressiveness!r} should be in [0, 1]")
-        if not np.isfinite(noise) or noise < 0:
-            raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
+        super().__init__(spec, aggressiveness, noise)
         p = spec.params
         self.max_accel, self.max_steer = p["max_accel"], p["max_steer"]
         self.limit, self.dt = p["speed_limit"], spec.dt
-        self.fixed, self.noise = aggressiveness, noise
-        self.preset_g: np.ndarray | None = None
-
-    def configure(self, g: np.ndarray, noise_rngs: Sequence[np.random.Generator]) -> None:
-        """Per-episode aggressiveness and noise streams for data collection (consumed in order
-        by the following ``reset_batch`` calls)."""
-        self.preset_g, self.queue, self.offset = np.asarray(g, np.float64), list(noise_rngs), 0
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        n = len(seeds)
-        if self.preset_g is not None:
-            self.g = self.preset_g[self.offset:self.offset + n]
-            self.rngs = self.queue[self.offset:self.offset + n]
-            self.offset += n
-        else:
-            self.g = np.full(n, 0.5 if self.fixed is None else self.fixed)
-            self.rngs = [np.random.default_rng([s, 3]) for s in seeds]
-        self.p = preset(self.g)
+        super().reset_batch(task, seeds)
+        self.p = self.params
         self.target_lane: np.ndarray | None = None
-        self.cooldown = np.zeros(n)
+        self.cooldown = np.zeros(len(seeds))
 
     def _sector(self, o: np.ndarray, name: str):
         k = S[name]
@@ -117,7 +96,7 @@ class AutopilotPolicy:
         steer = np.arctan(WHEELBASE * yaw_rate / np.maximum(speed, 1.0))
         action = np.stack([accel / self.max_accel, steer / self.max_steer], axis=1)
         if self.noise > 0:
-            action += self.noise * np.stack([r.standard_normal(2) for r in self.rngs])
+            action += self.action_noise(2)
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 
@@ -130,13 +109,9 @@ def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
 def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
                    oracle_rngs: Sequence[np.random.Generator],
                    noise_rngs: Sequence[np.random.Generator]
-                   ) -> tuple[AutopilotPolicy, list[dict[str, Any]]]:
-    p = recipe.params
-    g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
-                  for rng in oracle_rngs])
-    policy = AutopilotPolicy(spec, noise=p["action_noise"])
-    policy.configure(g, noise_rngs)
-    return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]
+                   ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
+    """Aggressiveness ~ U(low, high) per episode, N(0, noise^2) on both action dims."""
+    return mix_dataset_policy(AutopilotPolicy, spec, recipe, oracle_rngs, noise_rngs)
 
 
 EXPERT = {"aggressiveness": 0.5}

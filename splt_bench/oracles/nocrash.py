@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from splt_bench.harness.agents import BatchAction
+from splt_bench.oracles.presets import PresetAutopilot, mix_dataset_policy
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
 #                    cautious, aggressive
@@ -30,46 +31,16 @@ STOP_SPEED = 0.5                            # m/s: below this target the autopil
 MAX_DECEL = 4.5                             # the ego vType's braking limit in SUMO
 
 
-def preset(g: np.ndarray) -> dict[str, np.ndarray]:
-    g = np.clip(np.asarray(g, np.float64), 0.0, 1.0)
-    return {k: lo + g * (hi - lo) for k, (lo, hi) in PRESETS.items()}
-
-
-class AutopilotPolicy:
-    """Batched autopilot: one aggressiveness per slot, optional Gaussian action noise."""
-
-    batched = True
+class AutopilotPolicy(PresetAutopilot):
+    PRESETS = PRESETS
 
     def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
                  noise: float = 0.0) -> None:
-        if aggressiveness is not None and not 0.0 <= aggressiveness <= 1.0:
-            raise ValueError(f"aggressiveness = {aggressiveness!r} should be in [0, 1]")
-        if not np.isfinite(noise) or noise < 0:
-            raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
+        super().__init__(spec, aggressiveness, noise)
         p = spec.params
         self.max_speed, self.max_steer = p["max_speed"], p["max_steer"]
         self.wheelbase, self.lookahead = p["wheelbase_m"], p["lookahead_m"]
         self.range = p["sensing_range_m"]
-        self.fixed, self.noise = aggressiveness, noise
-        self.preset_g: np.ndarray | None = None
-        self.noise_rngs: list[np.random.Generator] = []
-
-    def configure(self, g: np.ndarray, noise_rngs: Sequence[np.random.Generator]) -> None:
-        """Per-episode aggressiveness and noise streams for data collection (kept by
-        ``reset_batch`` for a batch of exactly these episodes, in order)."""
-        self.preset_g, self.queue = np.asarray(g, np.float64), list(noise_rngs)
-        self.offset = 0
-
-    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        n = len(seeds)
-        if self.preset_g is not None:
-            self.g = self.preset_g[self.offset:self.offset + n]
-            self.rngs = self.queue[self.offset:self.offset + n]
-            self.offset += n
-        else:
-            self.g = np.full(n, 0.5 if self.fixed is None else self.fixed)
-            self.rngs = [np.random.default_rng([s, 3]) for s in seeds]
-        self.params = preset(self.g)
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         o = observations.astype(np.float64)
@@ -92,7 +63,7 @@ class AutopilotPolicy:
         steer = np.arctan(self.wheelbase * curvature) * np.sign(heading)
         action = np.stack([2 * target / self.max_speed - 1, steer / self.max_steer], axis=1)
         if self.noise > 0:
-            action += self.noise * np.stack([r.standard_normal(2) for r in self.rngs])
+            action += self.action_noise(2)
             action[target < STOP_SPEED, 0] = -1.0      # a stop is a stop, noise or not
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
@@ -106,14 +77,9 @@ def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
 def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
                    oracle_rngs: Sequence[np.random.Generator],
                    noise_rngs: Sequence[np.random.Generator]
-                   ) -> tuple[AutopilotPolicy, list[dict[str, Any]]]:
+                   ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
     """Aggressiveness ~ U(low, high) per episode, N(0, noise^2) on both action dims."""
-    p = recipe.params
-    g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
-                  for rng in oracle_rngs])
-    policy = AutopilotPolicy(spec, noise=p["action_noise"])
-    policy.configure(g, noise_rngs)
-    return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]
+    return mix_dataset_policy(AutopilotPolicy, spec, recipe, oracle_rngs, noise_rngs)
 
 
 # The controller the DT(e) target refers to (the best preset of the data, see the task card).
