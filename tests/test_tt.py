@@ -62,3 +62,16 @@ def test_beam_search_finds_the_best_action():
     gamma = CFG.gamma
     expected = sum(gamma ** k * 7.5 for k in range(3)) + gamma ** 3 * 0.5
     assert torch.allclose(value, torch.full((3,), expected))
+
+
+def test_shared_prefix_cache_gives_the_plain_cache_results(rng):
+    torch.manual_seed(0)
+    model = TT(TTConfig(n_layer=2, n_head=2, n_embd=16, n_bins=10, dropout=0.0)).eval()
+    model.discretiser.fit(rng.normal(size=(500, 7)))
+    context = torch.randint(0, 10, (3, 2 * 7 + 4)) + (torch.arange(18) % 7) * 10
+    cfg = BeamConfig(beam_width=6, n_expand=2, horizon=3)
+    shared = beam_plan(model, context, 3, cfg, torch.Generator().manual_seed(1))
+    plain = beam_plan(model, context, 3, cfg, torch.Generator().manual_seed(1),
+                      shared_prefix=False)
+    assert torch.equal(shared[0], plain[0])
+    assert torch.allclose(shared[1], plain[1], atol=1e-5)
