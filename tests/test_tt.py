@@ -57,7 +57,7 @@ def test_beam_search_finds_the_best_action():
     model.discretiser.edges.copy_(torch.arange(11.0).expand(7, 11))  # bin i decodes to i + .5
     context = torch.zeros(3, CFG.obs_dim, dtype=torch.long) + torch.arange(4) * CFG.n_bins
     cfg = BeamConfig(beam_width=8, n_expand=2, horizon=3, cdf_act=None)
-    best, value = beam_plan(model, context, 3, cfg, torch.Generator().manual_seed(0))
+    best, value, _ = beam_plan(model, context, 3, cfg, torch.Generator().manual_seed(0))
     assert best.tolist() == [[7]] * 3
     gamma = CFG.gamma
     expected = sum(gamma ** k * 7.5 for k in range(3)) + gamma ** 3 * 0.5

@@ -1,8 +1,7 @@
 """Trajectory Transformer beam search (Janner et al. 2021; TT's ``beam_plan``).
 
-Per decision: the context (the last ``history`` transitions, whose value tokens are a
-placeholder at the top bin as in TT, and the current observation) is repeated ``beam_width``
-times; for each of h steps the beam is expanded ``n_expand`` times, action tokens are sampled
+Per decision: the context (the last ``history`` transitions and the current observation) is
+repeated ``beam_width`` times; for each of h steps the beam is expanded ``n_expand`` times, action tokens are sampled
 with filtering (``cdf_act``: drop the least likely tokens holding that much mass; ``k_act``:
 keep the top k), reward and value tokens are sampled and their expectations scored as
 ``sum gamma^k r_k + gamma^(t+1) V_t``, the best ``beam_width`` sequences are kept, and the next
@@ -10,6 +9,13 @@ observation is decoded greedily (``k_obs = 1``). The first action of the best se
 executed. Defaults are TT's (beam 128, n_expand 2, cdf_act 0.6) with the SPLT paper's horizon 5;
 ``aggressive=true`` is the paper's TT(a): no cdf filter, k_act 20. Decoding reuses a KV cache
 whose rows follow the beam.
+
+Value tokens of the context: the reference masks value tokens in attention and fills them with a
+placeholder; our TT attends to them, so a placeholder at the top bin (``value_context=top``,
+the reference's placeholder) tells the model that every past step had the best possible future,
+and it plans as if the leader never brakes (measured: 23.7 / 50 % on the toy task for seed 1).
+The default ``value_context=predicted`` fills each past value token with the value the model
+itself predicted for that transition when it was planned.
 """
 
 from __future__ import annotations
@@ -90,8 +96,9 @@ class _Decoder:
 @torch.inference_mode()
 def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
               generator: torch.Generator, shared_prefix: bool = True
-              ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Context token ids (N, L) -> (first action bins (N, act_dim), best beam value (N,)).
+              ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Context token ids (N, L) -> first action bins (N, act_dim), the best beam's value (N,)
+    and the best beam's predicted value of its first transition (N,).
 
     ``shared_prefix`` keeps the context's keys once per episode (:class:`PrefixKVCache`);
     False copies them into every beam row (the plain cache; same results, slower).
@@ -106,13 +113,14 @@ def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
     width = 1
     rewards = torch.zeros(n, horizon + 1)
     first = torch.zeros(n, mc.act_dim, dtype=torch.long)
+    first_value = torch.zeros(n)
     discounts = mc.gamma ** torch.arange(horizon + 1, dtype=torch.float32)
     values = torch.zeros(n)
     for t in range(horizon):
         expand = (cfg.beam_width if t == 0 else 1) * cfg.n_expand
         rows = torch.arange(n * width).repeat_interleave(expand)      # episode-major
         dec.select(rows)
-        rewards, first = rewards[rows], first[rows]
+        rewards, first, first_value = rewards[rows], first[rows], first_value[rows]
         actions = torch.stack([dec.sample(dim, cfg.cdf_act, cfg.k_act)[0] for dim in act_dims],
                               dim=1)
         if t == 0:
@@ -122,17 +130,19 @@ def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
         rewards = rewards.clone()
         rewards[:, t] = model.discretiser.expectation(r_probs, r_dim)
         rewards[:, t + 1] = model.discretiser.expectation(v_probs, v_dim)
+        if t == 0:
+            first_value = rewards[:, 1].clone()
         scores = (rewards[:, :t + 2] * discounts[:t + 2]).sum(-1).view(n, -1)
         width = min(cfg.beam_width, scores.shape[1])
         values, keep = scores.topk(width, dim=1)                        # (N, width)
         keep = (keep + torch.arange(n)[:, None] * scores.shape[1]).flatten()
         dec.select(keep)
-        rewards, first = rewards[keep], first[keep]
+        rewards, first, first_value = rewards[keep], first[keep], first_value[keep]
         if t < horizon - 1:
             for dim in obs_dims:
                 dec.sample(dim, k=cfg.k_obs, greedy=cfg.k_obs == 1)
     best = first.view(n, width, -1)[:, 0]                               # topk is sorted
-    return best, values[:, 0]
+    return best, values[:, 0], first_value.view(n, width)[:, 0]
 
 
 class TTAgent:
@@ -141,7 +151,11 @@ class TTAgent:
     batched = True
 
     def __init__(self, model: TT, aggressive: bool = False, beam_width: int = 128,
-                 n_expand: int = 2, horizon: int = 5, history: int | None = None) -> None:
+                 n_expand: int = 2, horizon: int = 5, history: int | None = None,
+                 value_context: str = "predicted") -> None:
+        if value_context not in ("predicted", "top"):
+            raise ValueError(f"value_context = {value_context!r} should be 'predicted' or 'top'")
+        self.value_context = value_context
         extra = AGGRESSIVE if aggressive else {}
         self.model = model
         self.cfg = BeamConfig(beam_width=beam_width, n_expand=n_expand, horizon=horizon,
@@ -157,12 +171,14 @@ class TTAgent:
         self.steps: list[list[np.ndarray]] = [[] for _ in seeds]   # raw transitions
         self.obs: list[np.ndarray | None] = [None for _ in seeds]
         self.last_action: list[np.ndarray | None] = [None for _ in seeds]
+        self.last_value = np.zeros(len(seeds))
+        self.top = float(self.model.discretiser.edges[-1, -1])
 
     def observe_batch(self, rewards: np.ndarray, live: np.ndarray) -> None:
-        top = float(self.model.discretiser.edges[-1, -1])               # value placeholder
         for slot in np.flatnonzero(live):
+            value = self.top if self.value_context == "top" else self.last_value[slot]
             self.steps[slot].append(np.concatenate([self.obs[slot], self.last_action[slot],
-                                                    [rewards[slot], top]]).astype(np.float32))
+                                                    [rewards[slot], value]]).astype(np.float32))
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         mc = self.model.cfg
@@ -183,7 +199,9 @@ class TTAgent:
             )[:, :mc.obs_dim] + torch.arange(mc.obs_dim) * mc.n_bins
             context = torch.cat([tokens, obs_bins], dim=1)
             h = min(self.cfg.horizon, self.max_steps - t)
-            bins, value = beam_plan(self.model, context, h, self.cfg, self.generator)
+            bins, value, first_value = beam_plan(self.model, context, h, self.cfg,
+                                                 self.generator)
+            self.last_value[group] = first_value.numpy()
             dims = torch.arange(mc.obs_dim, mc.obs_dim + mc.act_dim).expand_as(bins)
             raw = self.model.discretiser.decode(bins, dims).numpy()
             actions[group] = np.clip(raw, self.low, self.high)
