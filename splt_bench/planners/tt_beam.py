@@ -1,14 +1,14 @@
 """Trajectory Transformer beam search (Janner et al. 2021; TT's ``beam_plan``).
 
 Per decision: the context (the last ``history`` transitions and the current observation) is
-repeated ``beam_width`` times; for each of h steps the beam is expanded ``n_expand`` times, action tokens are sampled
-with filtering (``cdf_act``: drop the least likely tokens holding that much mass; ``k_act``:
-keep the top k), reward and value tokens are sampled and their expectations scored as
-``sum gamma^k r_k + gamma^(t+1) V_t``, the best ``beam_width`` sequences are kept, and the next
-observation is decoded greedily (``k_obs = 1``). The first action of the best sequence is
-executed. Defaults are TT's (beam 128, n_expand 2, cdf_act 0.6) with the SPLT paper's horizon 5;
-``aggressive=true`` is the paper's TT(a): no cdf filter, k_act 20. Decoding reuses a KV cache
-whose rows follow the beam.
+repeated ``beam_width`` times; for each of h steps the beam is expanded ``n_expand`` times,
+action tokens are sampled with filtering (``cdf_act``: drop the least likely tokens holding
+that much mass; ``k_act``: keep the top k), reward and value tokens are sampled and their
+expectations scored as ``sum gamma^k r_k + gamma^(t+1) V_t``, the best ``beam_width``
+sequences are kept, and the next observation is decoded greedily (``k_obs = 1``). The first
+action of the best sequence is executed. Defaults are TT's (beam 128, n_expand 2, cdf_act 0.6)
+with the SPLT paper's horizon 5; ``aggressive=true`` is the paper's TT(a): no cdf filter,
+k_act 20. Decoding reuses a KV cache whose rows follow the beam.
 
 Value tokens of the context: the reference masks value tokens in attention and fills them with a
 placeholder; our TT attends to them, so a placeholder at the top bin (``value_context=top``,
