@@ -152,10 +152,14 @@ def process_backed(task_id: str) -> bool:
 
 
 def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
-    if workers <= 1 or process_backed(config.task_id):
+    if process_backed(config.task_id):
         # a process-backed vec runs `workers` episodes at once in its own worker processes
         for index in todo:
             yield index, generate_shard(config, index, max(1, workers))
+        return
+    if workers <= 1:
+        for index in todo:
+            yield index, generate_shard(config, index)
         return
     ctx = mp.get_context("spawn")
     with ctx.Pool(workers) as pool:
