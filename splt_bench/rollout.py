@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from splt_bench.harness.agents import BatchAgent, describe_exception
-from splt_bench.tasks.registry import backend, make_vec, resolve
+from splt_bench.tasks.registry import make_vec, max_envs
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -60,7 +60,7 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
     ``n`` more episodes have ended (progress bars).
     """
     options = list(options) if options is not None else [None] * len(seeds)
-    cap = getattr(resolve(backend(spec).vec), "max_envs", None)   # process-backed simulators
+    cap = max_envs(spec)
     batch_size = min(batch_size, cap) if cap else batch_size
     records: list[EpisodeRecord] = []
     for start in range(0, len(seeds), batch_size):

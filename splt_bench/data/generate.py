@@ -29,7 +29,7 @@ from splt_bench.harness.metrics import route_completion
 from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.seeding import episode_streams
-from splt_bench.tasks.registry import backend, get_spec, resolve
+from splt_bench.tasks.registry import backend, get_spec, max_envs, resolve
 
 GENERATOR_VERSION = "1"
 LIBRARIES = ("splt-bench", "numpy", "pyarrow", "gymnasium", "torch", "highway-env", "libsumo")
@@ -146,13 +146,8 @@ def _worker(args: tuple[GenerateConfig, int]):
     return generate_shard(*args)
 
 
-def process_backed(task_id: str) -> bool:
-    """Whether the task's vec runs each episode in a worker process of its own (SUMO)."""
-    return hasattr(resolve(backend(get_spec(task_id)).vec), "max_envs")
-
-
 def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
-    if process_backed(config.task_id):
+    if max_envs(get_spec(config.task_id)) is not None:
         # a process-backed vec runs `workers` episodes at once in its own worker processes
         for index in todo:
             yield index, generate_shard(config, index, max(1, workers))

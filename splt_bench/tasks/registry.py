@@ -93,6 +93,12 @@ def make_vec(task_id: str, num_envs: int):
     return resolve(backend(spec).vec)(spec, num_envs)
 
 
+def max_envs(spec: TaskSpec) -> int | None:
+    """How many episodes the task's vec runs at once, where it is bounded: vecs that run each
+    episode in a worker process of its own (SUMO) declare ``max_envs``; others are unbounded."""
+    return getattr(resolve(backend(spec).vec), "max_envs", None)
+
+
 @cache
 def action_space(task_id: str) -> gym.spaces.Box:
     """The task's (single-episode) action space."""
