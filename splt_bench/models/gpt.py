@@ -97,50 +97,52 @@ class PrefixKVCache(KVCache):
         super().__init__(n_layer, block_size)
         self.pk: list[torch.Tensor | None] = [None] * n_layer
         self.pv: list[torch.Tensor | None] = [None] * n_layer
-        self.group: torch.Tensor | None = None          # group of each row
+        self.group = torch.zeros(0, dtype=torch.long)   # group of each row, set by the prefix
 
     @property
     def length(self) -> int:
         prefix = 0 if self.pk[0] is None else self.pk[0].shape[2]
         return prefix + super().length
 
-    def _groups(self, rows: int) -> int:
-        n = self.pk[0].shape[0]
-        if self.group is None:
-            self.group = torch.arange(n)
-        if rows % n or not torch.equal(self.group, torch.arange(n).repeat_interleave(rows // n)):
-            raise ValueError("PrefixKVCache rows must stay group-major with equal group sizes")
-        return n
+    def _store_prefix(self, layer: int, k: torch.Tensor, v: torch.Tensor) -> None:
+        self.pk[layer], self.pv[layer] = k, v
+        self.group = torch.arange(k.shape[0])
+
+    def _append_own(self, layer: int, k: torch.Tensor, v: torch.Tensor
+                    ) -> tuple[torch.Tensor, torch.Tensor]:
+        own_k, own_v = KVCache.append(self, layer, k, v)
+        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
+            raise ValueError(f"KV cache holds {self.block_size} tokens")
+        return own_k, own_v
 
     def append(self, layer: int, k: torch.Tensor, v: torch.Tensor
                ) -> tuple[torch.Tensor, torch.Tensor]:
         if self.pk[layer] is None:
-            self.pk[layer], self.pv[layer] = k, v
+            self._store_prefix(layer, k, v)
             return k, v
-        own_k, own_v = super().append(layer, k, v)
-        rows = self.group if self.group is not None else torch.arange(k.shape[0])
-        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
-            raise ValueError(f"KV cache holds {self.block_size} tokens")
-        return (torch.cat([self.pk[layer][rows], own_k], dim=2),
-                torch.cat([self.pv[layer][rows], own_v], dim=2))
+        own_k, own_v = self._append_own(layer, k, v)
+        return (torch.cat([self.pk[layer][self.group], own_k], dim=2),
+                torch.cat([self.pv[layer][self.group], own_v], dim=2))
 
     def select(self, rows: torch.Tensor) -> None:
-        self.group = (self.group if self.group is not None else torch.arange(
-            self.pk[0].shape[0]))[rows]
+        group = self.group[rows]
+        n = self.pk[0].shape[0]
+        if len(group) % n or not torch.equal(
+                group, torch.arange(n).repeat_interleave(len(group) // n)):
+            raise ValueError("PrefixKVCache rows must stay group-major with equal group sizes")
+        self.group = group
         super().select(rows)
 
     def attend(self, layer: int, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor,
                causal: bool) -> torch.Tensor:
         B, H, T, D = q.shape
         if self.pk[layer] is None:
-            self.pk[layer], self.pv[layer] = k, v
+            self._store_prefix(layer, k, v)
             return attention(q, k, v, causal)
         if T != 1:
             raise ValueError("PrefixKVCache decodes one token at a time after the prefix")
-        n = self._groups(B)
-        own_k, own_v = KVCache.append(self, layer, k, v)             # (B, H, L_own, D)
-        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
-            raise ValueError(f"KV cache holds {self.block_size} tokens")
+        n = self.pk[layer].shape[0]                                    # rows are group-major
+        own_k, own_v = self._append_own(layer, k, v)                   # (B, H, L_own, D)
         qg = q.view(n, B // n, H, D).transpose(1, 2)                   # (n, H, w, D)
         scale = D ** -0.5
         s_pre = (qg @ self.pk[layer].transpose(-1, -2)) * scale        # (n, H, w, L_pre)
@@ -150,8 +152,7 @@ class PrefixKVCache(KVCache):
         split = s_pre.shape[-1]
         y = p[..., :split] @ self.pv[layer]                            # (n, H, w, D)
         p_own = p[..., split:].transpose(1, 2).reshape(B, H, 1, -1)
-        y = y.transpose(1, 2).reshape(B, H, 1, D) + p_own @ own_v
-        return y
+        return y.transpose(1, 2).reshape(B, H, 1, D) + p_own @ own_v
 
 
 def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
