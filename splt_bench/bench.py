@@ -107,60 +107,91 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     return figures
 
 
-def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6) -> dict[str, Any]:
+def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6,
+                  repeats: int = 3) -> dict[str, Any]:
     """NoCrash env steps/s against raw libsumo steps/s on the same scenarios, in this process.
 
-    Each scenario (seed i, route i) is driven once through the env by the autopilot, and once
+    Each scenario (seed i, route i) is driven through the env by the autopilot, then replayed
     raw: the same reset, then per step only the recorded speed command, ``simulationStep`` and
     the re-insertion of arrived background cars (what keeps the scenario the same). Only the
-    step calls are timed (resets and the agent are not).
+    step calls are timed; each loop's time is the best of ``repeats`` runs.
+
+    The raw replay calls the autopilot on the recorded observations between steps, untimed, as
+    the env loop does: the agent's work between steps evicts SUMO's data from the CPU caches and
+    makes the next ``simulationStep`` slower, and that cost belongs to the agent, not the env.
+    The bare replay (no agent between steps) is reported too (``raw_bare_*``).
     """
     from splt_bench.oracles.nocrash import autopilot
     from splt_bench.tasks.nocrash.sim import EGO, NoCrashSim
 
     spec = get_spec(task_id)
     sim, policy = NoCrashSim(spec), autopilot(spec)
-    env_time = raw_time = 0.0
+    sumo, vehicle, simulation = sim.sumo, sim.sumo.vehicle, sim.sumo.simulation
+    alive = np.ones(1, bool)
+
+    def drive(i: int) -> tuple[float, list[float], list[np.ndarray]]:
+        obs, elapsed = sim.reset(i, i % len(sim.town.routes)), 0.0
+        policy.reset_batch(spec, [i])
+        speeds, observations = [], []
+        while True:
+            observations.append(obs)
+            action = policy.act_batch(obs[None], alive).actions[0]
+            speeds.append((float(action[0]) + 1.0) / 2.0 * sim.p.max_speed)
+            started = time.perf_counter()
+            result = sim.step(action)
+            elapsed += time.perf_counter() - started
+            obs = result.observation
+            if result.terminated or result.truncated:
+                return elapsed, speeds, observations
+
+    def replay(i: int, speeds: list[float], observations: list[np.ndarray],
+               agent: bool) -> tuple[float, int]:
+        sim.reset(i, i % len(sim.town.routes))
+        policy.reset_batch(spec, [i])
+        elapsed, steps, arrived = 0.0, 0, False
+        for v, obs in zip(speeds, observations, strict=True):
+            if arrived:
+                break
+            if agent:
+                policy.act_batch(obs[None], alive)
+            started = time.perf_counter()
+            vehicle.setSpeed(EGO, v)
+            sumo.simulationStep()
+            for vid in simulation.getArrivedIDList():
+                if vid == EGO:
+                    arrived = True
+                else:
+                    sim._add_background(f"bg{sim.n_added}")
+                    sim.n_added += 1
+            elapsed += time.perf_counter() - started
+            steps += 1
+        return elapsed, steps
+
+    times = {"env": 0.0, "raw": 0.0, "raw_bare": 0.0}
     env_steps = raw_steps = 0
     try:
         for i in range(episodes):
-            obs = sim.reset(i, i % len(sim.town.routes))
-            policy.reset_batch(spec, [i])
-            speeds = []
-            while True:
-                action = policy.act_batch(obs[None], np.ones(1, bool)).actions[0]
-                speeds.append((float(action[0]) + 1.0) / 2.0 * sim.p.max_speed)
-                started = time.perf_counter()
-                result = sim.step(action)
-                env_time += time.perf_counter() - started
-                obs = result.observation
-                if result.terminated or result.truncated:
-                    break
-            env_steps += len(speeds)
-            sim.reset(i, i % len(sim.town.routes))
-            sumo, vehicle, simulation = sim.sumo, sim.sumo.vehicle, sim.sumo.simulation
-            started = time.perf_counter()
-            arrived = False
-            for v in speeds:
-                if arrived:
-                    break
-                vehicle.setSpeed(EGO, v)
-                sumo.simulationStep()
-                for vid in simulation.getArrivedIDList():
-                    if vid == EGO:
-                        arrived = True
-                    else:
-                        sim._add_background(f"bg{sim.n_added}")
-                        sim.n_added += 1
-                raw_steps += 1
-            raw_time += time.perf_counter() - started
+            runs: dict[str, list[float]] = {name: [] for name in times}
+            for _ in range(repeats):
+                elapsed, speeds, observations = drive(i)
+                runs["env"].append(elapsed)
+                for name, agent in (("raw", True), ("raw_bare", False)):
+                    elapsed, steps = replay(i, speeds, observations, agent)
+                    runs[name].append(elapsed)
+            env_steps, raw_steps = env_steps + len(speeds), raw_steps + steps
+            for name, elapsed in runs.items():
+                times[name] += min(elapsed)
     finally:
         sim.close()
-    env_rate, raw_rate = env_steps / env_time, raw_steps / raw_time
-    return {"task": task_id, "episodes": episodes, "env_steps": env_steps,
+    env_rate = env_steps / times["env"]
+    raw_rate, bare_rate = raw_steps / times["raw"], raw_steps / times["raw_bare"]
+    return {"task": task_id, "episodes": episodes, "repeats": repeats, "env_steps": env_steps,
             "env_steps_per_s": round(env_rate), "raw_steps": raw_steps,
             "raw_steps_per_s": round(raw_rate), "ratio": round(env_rate / raw_rate, 3),
-            "env_overhead_pct": round(100 * (raw_rate / env_rate - 1), 1)}
+            "env_overhead_pct": round(100 * (raw_rate / env_rate - 1), 1),
+            "raw_bare_steps_per_s": round(bare_rate),
+            "bare_ratio": round(env_rate / bare_rate, 3),
+            "bare_env_overhead_pct": round(100 * (bare_rate / env_rate - 1), 1)}
 
 
 def _world_digest(env) -> str:

@@ -261,12 +261,13 @@ def bench_planner(
 def bench_nocrash(
     task: Annotated[str, typer.Option(help="a NoCrash task id")] = "nocrash-train-v1",
     episodes: Annotated[int, typer.Option(help="scenarios (seed i, route i)")] = 6,
+    repeats: Annotated[int, typer.Option(help="runs of each loop; the best is kept")] = 3,
     json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
 ) -> None:
     """NoCrash env steps/s against raw libsumo steps/s on the same scenarios."""
     from splt_bench.bench import bench_nocrash as run
 
-    _report(run(task, episodes), json_file)
+    _report(run(task, episodes, repeats), json_file)
 
 
 @bench_app.command("highway")

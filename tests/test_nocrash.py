@@ -175,3 +175,13 @@ def test_generation_does_not_depend_on_workers(tmp_path):
                    progress=False)
     assert [s["sha256"] for s in one["shards"]] == [s["sha256"] for s in two["shards"]]
     assert one["totals"]["rows"] >= 1500
+
+
+def test_bench_replays_the_same_scenario_raw(tmp_path):
+    """The raw replay of the recorded speed commands reaches the end of the same episode."""
+    out = tmp_path / "bench.json"
+    subprocess.run([sys.executable, "-m", "splt_bench", "bench", "nocrash", "--episodes", "1",
+                    "--repeats", "1", "--json", str(out)], check=True, capture_output=True)
+    figures = json.loads(out.read_text())
+    assert figures["env_steps"] == figures["raw_steps"] > 100
+    assert {"env_steps_per_s", "raw_steps_per_s", "ratio", "raw_bare_steps_per_s"} <= set(figures)

@@ -74,19 +74,16 @@ class _Centreline:
     def __init__(self, route: Route) -> None:
         self.s, self.x, self.y = route.s.tolist(), route.x.tolist(), route.y.tolist()
         self.h = route.heading.tolist()
+        self.last = len(self.s) - 2
 
-    def _at(self, s: float) -> tuple[int, float]:
-        k = min(max(bisect_right(self.s, s) - 1, 0), len(self.s) - 2)
-        return k, min(max((s - self.s[k]) / (self.s[k + 1] - self.s[k]), 0.0), 1.0)
-
-    def point(self, s: float) -> tuple[float, float]:
-        k, f = self._at(s)
-        return (self.x[k] + f * (self.x[k + 1] - self.x[k]),
-                self.y[k] + f * (self.y[k + 1] - self.y[k]))
-
-    def heading(self, s: float) -> float:
-        k, f = self._at(s)
-        return self.h[k] + f * (self.h[k + 1] - self.h[k])
+    def pose(self, s: float) -> tuple[float, float, float]:
+        """(x, y, heading) at odometer ``s``, clamped to the route's ends."""
+        k = min(max(bisect_right(self.s, s) - 1, 0), self.last)
+        s0 = self.s[k]
+        f = min(max((s - s0) / (self.s[k + 1] - s0), 0.0), 1.0)
+        x, y, h = self.x, self.y, self.h
+        return (x[k] + f * (x[k + 1] - x[k]), y[k] + f * (y[k + 1] - y[k]),
+                h[k] + f * (h[k + 1] - h[k]))
 
 
 @dataclass
@@ -149,7 +146,8 @@ class NoCrashSim:
         self.t, self.d, self.psi, self.speed = 0, 0.0, 0.0, 0.0
         self.s = sumo.vehicle.getDistance(EGO)
         self.min_gap = sumo.vehicle.getMinGap(EGO)
-        self.theta = self.line.heading(self.s)
+        self.pose = self.line.pose(self.s)
+        self.theta = self.pose[2]
         return self._observe()
 
     def _add_background(self, vid: str) -> None:
@@ -204,11 +202,14 @@ class NoCrashSim:
         else:
             s, self.speed = sumo.vehicle.getDistance(EGO), sumo.vehicle.getSpeed(EGO)
         ds = max(0.0, s - self.s)
-        collision = any(EGO in (c.collider, c.victim) for c in sumo.simulation.getCollisions())
+        collisions = sumo.simulation.getCollisions()
+        collision = bool(collisions) and any(EGO in (c.collider, c.victim) for c in collisions)
         red = red_ahead is not None and ds > red_ahead
         turn = ds * math.tan(max(-1.0, min(1.0, a_steer)) * p.max_steer) / p.wheelbase_m
         theta0, line = self.theta, self.line
-        theta_mid, self.theta = line.heading(self.s + ds / 2), line.heading(s)
+        theta_mid = line.pose(self.s + ds / 2)[2]
+        self.pose = line.pose(s)
+        self.theta = self.pose[2]
         # midpoint rule through the step's curvature
         self.d += ds * math.sin(self.psi + turn / 2 - (theta_mid - theta0))
         self.psi += turn - (self.theta - theta0)
@@ -225,9 +226,9 @@ class NoCrashSim:
     def _observe(self) -> np.ndarray:
         sumo, p = self.sumo, self.p
         rng_m = p.sensing_range_m
-        (x, y), theta = self.line.point(self.s), self.theta
+        x, y, theta = self.pose
         ex, ey = x - self.d * math.sin(theta), y + self.d * math.cos(theta)
-        wx, wy = self.line.point(self.s + p.lookahead_m)
+        wx, wy, _ = self.line.pose(self.s + p.lookahead_m)
         heading = math.atan2(wy - ey, wx - ex) - (theta + self.psi)
         heading = (heading + math.pi) % (2 * math.pi) - math.pi
         leader = sumo.vehicle.getLeader(EGO, rng_m)
