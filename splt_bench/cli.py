@@ -198,6 +198,10 @@ def train(
 
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress)
     logs = meta["final_logs"]
+    if meta.get("already_trained"):
+        out.print(f"{out_dir} already holds this {model} run ({meta['updates']} updates, final "
+                  f"loss {logs['loss']:.4f}); nothing to do")
+        return
     out.print(f"{model} trained for {meta['updates']} updates ({meta['train_wall_s_this_run']} s"
               f" this run); final loss {logs['loss']:.4f}; checkpoint in {out_dir}")
 

@@ -129,6 +129,26 @@ def test_training_resumes_after_an_interruption(small_dataset, tmp_path, monkeyp
         torch.testing.assert_close(x, y, msg=name)
 
 
+def test_rerunning_a_finished_run_keeps_it_and_other_settings_are_refused(small_dataset,
+                                                                         tmp_path):
+    dataset = load(small_dataset)
+    windows = dataset.windows(10)
+    cfg = TrainConfig(updates=10, batch_size=32, lr=1e-3, checkpoint_every=5)
+    out = tmp_path / "run"
+    train(tiny_model(dataset), "splt", windows, cfg, out, {}, progress=False)
+    weights = (out / "model.safetensors").read_bytes()
+
+    again = train(tiny_model(dataset), "splt", windows, cfg, out, {}, progress=False)
+    assert again["already_trained"] and again["updates"] == 10
+    assert (out / "model.safetensors").read_bytes() == weights
+
+    with pytest.raises(checkpoint.CheckpointError, match="another 'train' setting"):
+        train(tiny_model(dataset), "splt", windows, TrainConfig(updates=10, batch_size=32,
+                                                                lr=1e-3, seed=1), out, {},
+              progress=False)
+    assert (out / "model.safetensors").read_bytes() == weights
+
+
 @pytest.fixture
 def saved_checkpoint(small_dataset, tmp_path):
     dataset = load(small_dataset)

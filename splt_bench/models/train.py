@@ -4,11 +4,12 @@ AdamW with weight decay on Linear weights only, global-norm gradient clipping, a
 followed by a constant or cosine learning rate that is written into the optimiser at every update
 (the reference computed a warmup but never applied it), optional bf16 autocast, a progress bar,
 periodic checkpoints (``checkpoints/step-NNNNNN``, each written to a temp folder and renamed), and
-resume from the latest one.
+resume from the latest one; re-running a finished run does nothing.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import shutil
 import time
@@ -20,6 +21,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from splt_bench.io import read_json
 from splt_bench.models import checkpoint
 from splt_bench.models.gpt import param_groups
 
@@ -63,9 +65,42 @@ def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
     return d
 
 
+def _finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
+                  meta: dict[str, Any]) -> dict[str, Any] | None:
+    """The metadata of a finished run of these settings in ``out``; None when there is none.
+
+    A finished checkpoint trained with other settings (model, optimisation, seed or dataset) is
+    an error: training over it would lose it.
+    """
+    config_file, meta_file = out / "config.json", out / "train_meta.json"
+    if not (config_file.is_file() and meta_file.is_file()):
+        return None
+    done_config = read_json(config_file, "checkpoint config")
+    done_meta = read_json(meta_file, "checkpoint metadata")
+    wanted = json.loads(json.dumps({"kind": kind, "model": model.config_dict(),
+                                    "train": {**_resume_identity(cfg), "updates": cfg.updates},
+                                    "dataset": meta.get("dataset")}))
+    done_train = {k: v for k, v in done_config.get("train", {}).items()
+                  if k not in ("checkpoint_every", "threads")}
+    found = {"kind": done_config.get("kind"), "model": done_config.get("model"),
+             "train": done_train, "dataset": done_meta.get("dataset")}
+    differing = [key for key in wanted if wanted[key] != found[key]]
+    if differing:
+        raise checkpoint.CheckpointError(
+            f"{out}: already holds a finished checkpoint with another '{differing[0]}' "
+            f"setting; pass another --out or remove it")
+    return done_meta
+
+
 def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg: TrainConfig,
           out: Path, meta: dict[str, Any], progress: bool = True) -> dict[str, Any]:
-    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``."""
+    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``.
+
+    Re-running a finished run is a no-op that returns its metadata with ``already_trained``.
+    """
+    done = _finished_run(out, model, kind, cfg, meta)
+    if done is not None:
+        return {**done, "already_trained": True}
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
