@@ -11,6 +11,7 @@ from splt_bench.errors import AgentSpecError
 from splt_bench.harness.score import score
 from splt_bench.models import checkpoint
 from splt_bench.models.latents import enumerate_latents, kl_to_uniform_bits, pair_indices
+from splt_bench.models.recipes import fit
 from splt_bench.models.splt import SPLT, SPLTConfig
 from splt_bench.models.train import TrainConfig, train
 from splt_bench.planners.splt_search import aggregate, candidate_grid, plan, select
@@ -131,21 +132,16 @@ def test_training_resumes_after_an_interruption(small_dataset, tmp_path, monkeyp
 
 def test_rerunning_a_finished_run_keeps_it_and_other_settings_are_refused(small_dataset,
                                                                          tmp_path):
-    dataset = load(small_dataset)
-    windows = dataset.windows(10)
-    cfg = TrainConfig(updates=10, batch_size=32, lr=1e-3, checkpoint_every=5)
     out = tmp_path / "run"
-    train(tiny_model(dataset), "splt", windows, cfg, out, {}, progress=False)
+    fit("splt", small_dataset, 0, out, updates=10, progress=False)
     weights = (out / "model.safetensors").read_bytes()
 
-    again = train(tiny_model(dataset), "splt", windows, cfg, out, {}, progress=False)
+    again = fit("splt", small_dataset, 0, out, updates=10, progress=False)
     assert again["already_trained"] and again["updates"] == 10
     assert (out / "model.safetensors").read_bytes() == weights
 
     with pytest.raises(checkpoint.CheckpointError, match="another 'train' setting"):
-        train(tiny_model(dataset), "splt", windows, TrainConfig(updates=10, batch_size=32,
-                                                                lr=1e-3, seed=1), out, {},
-              progress=False)
+        fit("splt", small_dataset, 1, out, updates=10, progress=False)
     assert (out / "model.safetensors").read_bytes() == weights
 
 

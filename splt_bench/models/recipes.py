@@ -21,7 +21,7 @@ import numpy as np
 from splt_bench import __version__
 from splt_bench.data import load
 from splt_bench.errors import SpltBenchError
-from splt_bench.models.train import TrainConfig, train
+from splt_bench.models.train import TrainConfig, finished_run, train
 from splt_bench.tasks.registry import get_spec
 
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
@@ -52,6 +52,8 @@ def model_config(kind: str, task_id: str, obs_dim: int, act_dim: int,
 def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu",
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
         progress: bool = True) -> dict[str, Any]:
+    """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
+    its metadata with ``already_trained`` (before the windows are built)."""
     from splt_bench.models.checkpoint import build
 
     if kind not in RECIPES:
@@ -74,11 +76,6 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
 
     torch.manual_seed(seed)
     model = build(kind, dataclasses.asdict(mcfg), kind)
-    windows = dataset.windows(mcfg.window, mcfg.gamma)
-    if kind == "tt":
-        model.fit_discretiser(windows)
-    else:
-        model.norm.set(dataset.stats(mcfg.gamma))
     returns = np.asarray(dataset.episode_table.column("return"))
     meta = {"kind": kind, "recipe": recipe, "task_id": spec.id, "task_sha256": spec.sha256,
             "dataset": {"id": dataset.dataset_id, "manifest_sha256": dataset.sha256,
@@ -87,4 +84,12 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
             "training_seed": seed, "splt_bench_version": __version__,
             "torch_version": torch.__version__, "machine": platform.machine(),
             "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    done = finished_run(out, model, kind, cfg, meta)
+    if done is not None:
+        return {**done, "already_trained": True}
+    windows = dataset.windows(mcfg.window, mcfg.gamma)
+    if kind == "tt":
+        model.fit_discretiser(windows)
+    else:
+        model.norm.set(dataset.stats(mcfg.gamma))
     return train(model, kind, windows, cfg, out, meta, progress)

@@ -4,7 +4,7 @@ AdamW with weight decay on Linear weights only, global-norm gradient clipping, a
 followed by a constant or cosine learning rate that is written into the optimiser at every update
 (the reference computed a warmup but never applied it), optional bf16 autocast, a progress bar,
 periodic checkpoints (``checkpoints/step-NNNNNN``, each written to a temp folder and renamed), and
-resume from the latest one; re-running a finished run does nothing.
+resume from the latest one.
 """
 
 from __future__ import annotations
@@ -57,20 +57,21 @@ class TrainConfig:
         raise ValueError(f"schedule = {self.schedule!r} should be 'constant' or 'cosine'")
 
 
+RUNTIME_ONLY = ("checkpoint_every", "threads")    # settings that do not change the weights
+
+
 def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
-    d = asdict(cfg)
-    for key in ("updates", "checkpoint_every", "threads"):
-        d.pop(key)
+    d = {k: v for k, v in asdict(cfg).items() if k not in (*RUNTIME_ONLY, "updates")}
     d["betas"] = list(d["betas"])
     return d
 
 
-def _finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
-                  meta: dict[str, Any]) -> dict[str, Any] | None:
+def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
+                 meta: dict[str, Any]) -> dict[str, Any] | None:
     """The metadata of a finished run of these settings in ``out``; None when there is none.
 
     A finished checkpoint trained with other settings (model, optimisation, seed or dataset) is
-    an error: training over it would lose it.
+    an error: training over it would lose it. ``fit`` calls this before it builds the windows.
     """
     config_file, meta_file = out / "config.json", out / "train_meta.json"
     if not (config_file.is_file() and meta_file.is_file()):
@@ -81,7 +82,7 @@ def _finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig
                                     "train": {**_resume_identity(cfg), "updates": cfg.updates},
                                     "dataset": meta.get("dataset")}))
     done_train = {k: v for k, v in done_config.get("train", {}).items()
-                  if k not in ("checkpoint_every", "threads")}
+                  if k not in RUNTIME_ONLY}
     found = {"kind": done_config.get("kind"), "model": done_config.get("model"),
              "train": done_train, "dataset": done_meta.get("dataset")}
     differing = [key for key in wanted if wanted[key] != found[key]]
@@ -94,13 +95,7 @@ def _finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig
 
 def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg: TrainConfig,
           out: Path, meta: dict[str, Any], progress: bool = True) -> dict[str, Any]:
-    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``.
-
-    Re-running a finished run is a no-op that returns its metadata with ``already_trained``.
-    """
-    done = _finished_run(out, model, kind, cfg, meta)
-    if done is not None:
-        return {**done, "already_trained": True}
+    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``."""
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
