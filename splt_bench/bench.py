@@ -241,3 +241,31 @@ def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
     return {"episodes": episodes, "steps": done_steps, "vehicles": spec.params["vehicles"] + 1,
             "task_steps_per_s": round(task_rate, 1), "stock_steps_per_s": round(stock_rate, 1),
             "ratio": round(task_rate / stock_rate, 2), "world_mismatches": mismatches}
+
+
+def bench_isolation(episodes: int = 200, repeats: int = 3) -> dict[str, Any]:
+    """Per-step cost of running a user agent in a worker process, on the toy task: the same
+    one-episode agent scored in-process and isolated (best of ``repeats``; loading excluded)."""
+    from splt_bench.harness.loader import load_agent
+    from splt_bench.rollout import run_episodes
+
+    spec = get_spec(TOY)
+    seeds = list(range(episodes))
+    figures: dict[str, Any] = {"task": TOY, "episodes": episodes, "repeats": repeats}
+    for mode in ("in_process", "isolated"):
+        best, steps = float("inf"), 0
+        for _ in range(repeats):
+            loaded = load_agent("splt_bench.examples:cautious_follower", spec,
+                                isolate=mode == "isolated")
+            started = time.perf_counter()
+            records = run_episodes(spec, loaded.agent, seeds, batch_size=256)
+            best = min(best, time.perf_counter() - started)
+            steps = sum(r.length for r in records)
+            getattr(loaded.agent, "close", lambda: None)()
+        figures[f"{mode}_steps_per_s"] = round(steps / best, 1)
+        figures[f"{mode}_us_per_step"] = round(1e6 * best / steps, 2)
+    figures["isolation_us_per_step"] = round(figures["isolated_us_per_step"]
+                                             - figures["in_process_us_per_step"], 2)
+    figures["ratio"] = round(figures["isolated_us_per_step"] / figures["in_process_us_per_step"],
+                             2)
+    return figures

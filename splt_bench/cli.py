@@ -26,7 +26,8 @@ err = Console(stderr=True, soft_wrap=True)
 
 
 def _errors(fn):
-    """One-line message and exit code 2 for splt-bench errors; 130 on Ctrl-C."""
+    """One-line message and exit code 2 for splt-bench errors; 130 on Ctrl-C. Commands say what
+    an interruption keeps (``KEEPS``)."""
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
@@ -35,9 +36,23 @@ def _errors(fn):
             err.print(f"[red]error:[/red] {e}", highlight=False, soft_wrap=True)
             raise typer.Exit(2) from None
         except KeyboardInterrupt:
-            err.print("interrupted: finished work is kept; re-run the same command to resume")
+            err.print(f"interrupted: {KEEPS.get(fn.__name__, 'nothing was written')}",
+                      highlight=False)
             raise typer.Exit(130) from None
     return wrapper
+
+
+KEEPS = {
+    "generate": "finished shards are kept; re-run the same command to resume",
+    "train": "the last checkpoint is kept; re-run the same command to resume",
+    "score": "the finished episodes are in the --out file with complete: false (no --out: "
+             "nothing was written)",
+}
+
+
+def _positive(name: str, value: int | float | None, low: float = 1) -> None:
+    if value is not None and not value >= low:
+        raise SpltBenchError(f"{name} = {value} should be at least {low:g}")
 
 
 @app.command()
@@ -66,6 +81,12 @@ def generate(
 ) -> None:
     """Generate (or resume) a versioned dataset with the task's oracle recipe."""
     from splt_bench.data.generate import generate as run
+
+    _positive("--steps", steps)
+    _positive("--workers", workers)
+    _positive("--episodes-per-shard", episodes_per_shard)
+    if not 0 <= seed < 2**31:
+        raise SpltBenchError(f"--seed = {seed} should be in [0, 2**31)")
 
     manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress)
     _print_manifest(out_dir, manifest)
@@ -113,17 +134,51 @@ def score(
     = None,
     out_file: Annotated[Path | None, typer.Option("--out", help="results JSON")] = None,
     batch_size: Annotated[int, typer.Option(help="episodes run at once")] = 256,
-    step_timeout: Annotated[float, typer.Option(help="seconds per agent step")] = 30.0,
+    step_timeout: Annotated[float, typer.Option(help="seconds per agent step (a batched "
+                                                     "agent: per live episode)")] = 30.0,
+    isolate: Annotated[bool, typer.Option(help="run checkpoint and module:factory agents in a "
+                                               "worker process")] = True,
+    agent_memory_gb: Annotated[float | None, typer.Option(
+        help="address-space limit of the agent's worker (default: 75 % of RAM)")] = None,
+    label: Annotated[str | None, typer.Option(help="leaderboard row name for this agent")]
+    = None,
+    dataset: Annotated[Path | None, typer.Option(help="the dataset folder the agent was "
+                                                      "trained on (recorded as provenance)")]
+    = None,
+    training_seed: Annotated[int | None, typer.Option(help="the agent's training seed "
+                                                           "(runs of one agent aggregate)")]
+    = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
 ) -> None:
     """Score an agent on a task's evaluation seeds."""
+    from splt_bench.harness.score import provenance
     from splt_bench.harness.score import score as run
 
+    if agent_memory_gb is not None and not 0.5 <= agent_memory_gb <= 4096:
+        raise SpltBenchError(f"--agent-memory-gb = {agent_memory_gb} should be in [0.5, 4096]")
+    overrides = provenance(label, dataset, training_seed)
     results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
-                  progress)
+                  progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb)
     print_summary(results)
     if out_file is not None:
         out.print(f"results written to {out_file}")
+
+
+@app.command()
+@_errors
+def rescore(
+    files: Annotated[list[Path], typer.Argument(help="results files or folders")],
+) -> None:
+    """Recompute results files' derived fields under the current scoring version (in place)."""
+    from splt_bench.harness.leaderboard import collect
+    from splt_bench.harness.rescore import rescore as run
+
+    for path in collect(files):
+        results, changed = run(path)
+        s = results["summary"]
+        out.print(f"{path}: {'rescored' if changed else 'unchanged'} ({results['scoring_version']}"
+                  f"); return {s['return']['mean']:.2f}, success {s['success_rate']['mean']:.1f}"
+                  f" %, driving score {s['driving_score']['mean']:.1f}", highlight=False)
 
 
 def print_summary(results: dict) -> None:
@@ -138,8 +193,8 @@ def print_summary(results: dict) -> None:
     for key, header, dec in COLUMNS:
         m = s[key]
         mean = "-" if m["mean"] is None else f"{m['mean']:.{dec}f}"
-        ci = ("pooled" if key.endswith("_per_km") else "-") if m["ci95_low"] is None else (
-            f"[{m['ci95_low']:.{dec}f}, {m['ci95_high']:.{dec}f}]")
+        ci = ("-" if m["ci95_low"] is None
+              else f"[{m['ci95_low']:.{dec}f}, {m['ci95_high']:.{dec}f}]")
         table.add_row(header, mean, ci)
     out.print(table)
     failures = s["failures"]
@@ -195,6 +250,9 @@ def train(
 ) -> None:
     """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
     from splt_bench.models.recipes import fit
+
+    _positive("--updates", updates)
+    _positive("--threads", threads)
 
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress)
     logs = meta["final_logs"]
@@ -284,6 +342,21 @@ def bench_highway(
     from splt_bench.bench import bench_highway as run
 
     _report(run(episodes), json_file)
+
+
+@bench_app.command("isolation")
+@_errors
+def bench_isolation(
+    episodes: Annotated[int, typer.Option(help="toy episodes per run")] = 200,
+    repeats: Annotated[int, typer.Option(help="runs of each mode; the best is kept")] = 3,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+) -> None:
+    """Per-step cost of running a user agent in a worker process (toy task)."""
+    from splt_bench.bench import bench_isolation as run
+
+    _positive("--episodes", episodes)
+    _positive("--repeats", repeats)
+    _report(run(episodes, repeats), json_file)
 
 
 def _report(figures: dict, json_file: Path | None) -> None:

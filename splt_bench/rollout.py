@@ -1,22 +1,30 @@
 """THE episode runner: dataset generation and scoring both run episodes through here.
 
 Episodes run in batches on a :class:`~splt_bench.tasks.vector.VecTask`. The runner checks every
-action (shape, finiteness; out-of-space actions are clipped and counted), turns an agent or
-simulator failure into a failed episode with its reason, accumulates the per-episode sums the
-metrics need, and optionally records full trajectories for the dataset writer.
+action (shape, finiteness; out-of-space actions are clipped and counted) and every batched
+agent's output, turns an agent or simulator failure into a failed episode with its reason and
+step, records each episode's raw facts (length, km, route progress, events with their step,
+reward sum) and optionally full trajectories for the dataset writer. Metrics are derived from the
+raw facts elsewhere (:mod:`splt_bench.harness.metrics`), never here.
+
+An agent may report slots as *lost* (its worker process died because of another episode): those
+episodes are not failed but run again from their reset in a later batch, so one episode's crash
+never costs another episode its result.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from splt_bench.harness.agents import BatchAgent, describe_exception
+from splt_bench.agent import BatchAction, BatchAgent, describe_exception
 from splt_bench.tasks.registry import make_vec, max_envs
 from splt_bench.tasks.spec import TaskSpec
+
+COLLISION = "collision"   # the event type of a vehicle collision
 
 
 @dataclass
@@ -29,166 +37,280 @@ class Trajectory:
     events: dict[str, np.ndarray]   # per-step event columns, (T,)
 
 
+@dataclass(frozen=True)
+class Failure:
+    """Why an episode ended early through no event of the task: the agent or the simulator."""
+
+    reason: str       # e.g. "agent raised ValueError: ..." (no step in the text)
+    step: int         # the decision at which it happened (0 = reset or first action)
+    source: str       # "agent" or "simulator"
+
+
 @dataclass
 class EpisodeRecord:
-    """Raw sums of one episode; :mod:`splt_bench.harness.metrics` derives the metrics."""
+    """The raw facts of one episode; :mod:`splt_bench.harness.metrics` derives the metrics."""
 
     seed: int
-    length: int
-    ret: float
+    length: int                         # steps applied
+    ret: float                          # sum of the task's rewards over those steps
     terminated: bool
     truncated: bool
     distance_m: float
     progress_m: float
-    collisions: int
-    infractions: dict[str, int]
-    goal_reached: bool | None
+    route_length_m: float
+    goal_reached: bool | None           # None: the task has no goal
+    events: list[tuple[str, int]]       # (type, step), one per counted event, in step order
     clipped_actions: int
-    predicted_return: float | None
-    failure: str | None
+    predicted_return: float | None      # the agent's own estimate at the first step
+    failure: Failure | None
     trajectory: Trajectory | None = None
-    extras: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def collisions(self) -> int:
+        return sum(1 for kind, _ in self.events if kind == COLLISION)
+
+    @property
+    def infractions(self) -> dict[str, int]:
+        counts: dict[str, int] = {}
+        for kind, _ in self.events:
+            if kind != COLLISION:
+                counts[kind] = counts.get(kind, 0) + 1
+        return dict(sorted(counts.items()))
+
+    @property
+    def route_completion(self) -> float:
+        return route_completion(self.progress_m, self.route_length_m, self.goal_reached)
+
+    def raw(self) -> dict[str, Any]:
+        """The episode's raw facts as stored in a results file."""
+        return {"seed": self.seed, "length": self.length, "reward_sum": self.ret,
+                "terminated": self.terminated, "truncated": self.truncated,
+                "km": self.distance_m / 1000.0, "progress_m": self.progress_m,
+                "route_length_m": self.route_length_m, "goal_reached": self.goal_reached,
+                "events": [{"type": kind, "step": step} for kind, step in self.events],
+                "clipped_actions": self.clipped_actions,
+                "predicted_return": self.predicted_return,
+                "failure": None if self.failure is None else {
+                    "reason": self.failure.reason, "step": self.failure.step,
+                    "source": self.failure.source}}
+
+
+def route_completion(progress_m: float, route_length_m: float, goal_reached: bool | None) -> float:
+    """Route progress in percent of the route length, 100 once the goal is reached."""
+    if goal_reached:
+        return 100.0
+    if not route_length_m > 0:      # a simulator that died before it reported its route
+        return 0.0
+    return float(min(100.0, max(0.0, 100.0 * progress_m / route_length_m)))
 
 
 def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
                  options: Sequence[dict[str, Any] | None] | None = None, *,
                  batch_size: int = 1024, record: bool = False,
-                 on_done: Callable[[int], None] | None = None) -> list[EpisodeRecord]:
-    """Run one episode per seed (in order) and return their records in the same order.
+                 on_done: Callable[[int], None] | None = None,
+                 on_record: Callable[[int, EpisodeRecord], None] | None = None,
+                 ) -> list[EpisodeRecord]:
+    """Run one episode per seed and return their records in the order of ``seeds``.
 
-    ``options[k]`` is passed to the reset of episode k. ``on_done(n)`` is called whenever
-    ``n`` more episodes have ended (progress bars).
+    ``options[k]`` is passed to the reset of episode k. ``on_done(n)`` is called whenever ``n``
+    more episodes have ended (progress bars); ``on_record(k, record)`` as soon as episode k has
+    its record, so a caller keeps the finished episodes if the run is interrupted.
     """
+    if batch_size < 1:
+        raise ValueError(f"batch_size = {batch_size} should be at least 1")
     options = list(options) if options is not None else [None] * len(seeds)
     cap = max_envs(spec)
     batch_size = min(batch_size, cap) if cap else batch_size
-    records: list[EpisodeRecord] = []
-    for start in range(0, len(seeds), batch_size):
-        chunk = [int(s) for s in seeds[start:start + batch_size]]
-        records += _run_batch(spec, agent, chunk, options[start:start + batch_size], record,
-                              on_done or (lambda n: None))
-    return records
+    records: dict[int, EpisodeRecord] = {}
+    todo = list(range(len(seeds)))
+    while todo:
+        chunk, todo = todo[:batch_size], todo[batch_size:]
+        done, lost = _run_batch(spec, agent, [int(seeds[k]) for k in chunk],
+                                [options[k] for k in chunk], record, on_done or (lambda n: None))
+        for slot, rec in done.items():
+            records[chunk[slot]] = rec
+            if on_record is not None:
+                on_record(chunk[slot], rec)
+        todo = [chunk[slot] for slot in lost] + todo   # lost episodes run again, from reset
+    return [records[k] for k in range(len(seeds))]
+
+
+def check_batch_action(out: Any, n: int, action_dim: int) -> BatchAction:
+    """A batched agent's output, or ValueError saying what is wrong with it."""
+    if not isinstance(out, BatchAction):
+        raise ValueError(f"act_batch returned {type(out).__name__}, expected a BatchAction")
+    actions = np.asarray(out.actions)
+    if actions.shape != (n, action_dim) or not np.issubdtype(actions.dtype, np.number):
+        raise ValueError(f"actions of shape {actions.shape} and dtype {actions.dtype}, expected "
+                         f"{(n, action_dim)} floats")
+    predicted = None
+    if out.predicted_return is not None:
+        predicted = np.asarray(out.predicted_return)
+        if predicted.shape != (n,) or not np.issubdtype(predicted.dtype, np.number):
+            raise ValueError(f"predicted_return of shape {predicted.shape}, expected ({n},)")
+        predicted = predicted.astype(np.float64)
+    if not isinstance(out.failures, dict):
+        raise ValueError("failures is not a dict of slot -> reason")
+    for slot, reason in out.failures.items():
+        if not (isinstance(slot, int | np.integer) and 0 <= slot < n and isinstance(reason, str)):
+            raise ValueError(f"failure {slot!r}: {reason!r} is not a slot in [0, {n}) with a "
+                             "reason")
+    lost = set(out.lost)
+    if not all(isinstance(s, int | np.integer) and 0 <= s < n for s in lost):
+        raise ValueError(f"lost slots {sorted(map(repr, lost))} are not all in [0, {n})")
+    return BatchAction(actions.astype(np.float64), predicted,
+                       {int(k): v for k, v in out.failures.items()}, {int(s) for s in lost})
+
+
+class _Batch:
+    """The per-slot state of one batch of episodes while it runs."""
+
+    def __init__(self, spec: TaskSpec, seeds: list[int], record: bool, obs: np.ndarray) -> None:
+        n, t_max = len(seeds), spec.max_steps
+        self.spec, self.seeds, self.record = spec, seeds, record
+        self.live = np.ones(n, bool)
+        self.lost: set[int] = set()
+        self.failure: list[Failure | None] = [None] * n
+        self.length = np.zeros(n, np.int64)
+        self.ret, self.distance, self.progress = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.route_length = np.full(n, spec.route_length_m)
+        self.clipped = np.zeros(n, np.int64)
+        self.events: list[list[tuple[str, int]]] = [[] for _ in range(n)]
+        self.goal = np.zeros(n, bool)
+        self.has_goal = False
+        self.terminated, self.truncated = np.zeros(n, bool), np.zeros(n, bool)
+        self.predicted = np.full(n, np.nan)
+        if record:
+            self.obs_buf = np.zeros((n, t_max + 1, obs.shape[1]), np.float32)
+            self.act_buf = np.zeros((n, t_max, spec.action_dim), np.float32)
+            self.rew_buf = np.zeros((n, t_max), np.float32)
+            self.ev_buf: dict[str, np.ndarray] = {}
+            self.obs_buf[:, 0] = obs
+
+    def fail(self, slot: int, reason: str, step: int, source: str = "agent") -> None:
+        if self.live[slot]:
+            self.failure[slot], self.live[slot] = Failure(reason, step, source), False
+
+    def lose(self, slot: int) -> None:
+        if self.live[slot]:
+            self.lost.add(slot)
+            self.live[slot] = False
+
+    def add(self, t: int, step, actions: np.ndarray) -> None:
+        live, ev = self.live, step.events
+        self.length += live
+        self.ret += np.where(live, step.reward, 0.0)
+        self.distance += np.where(live, ev.distance_m, 0.0)
+        self.progress += np.where(live, ev.progress_m, 0.0)
+        kinds = [(COLLISION, ev.collisions), *sorted(ev.infractions.items())]
+        for kind, count in kinds:
+            for slot in np.flatnonzero(live & (np.asarray(count) > 0)):
+                self.events[slot] += [(kind, t)] * int(count[slot])
+        if ev.route_length_m is not None:
+            self.route_length = np.where(live, ev.route_length_m, self.route_length)
+        if ev.goal_reached is not None:
+            self.has_goal = True
+            self.goal |= live & ev.goal_reached
+        self.terminated |= live & step.terminated
+        self.truncated |= live & step.truncated
+        if self.record:
+            rows = np.flatnonzero(live)
+            self.obs_buf[rows, t + 1] = step.observation[rows]
+            self.act_buf[rows, t] = actions[rows]
+            self.rew_buf[rows, t] = step.reward[rows]
+            for name, column in _event_columns(ev).items():
+                self.ev_buf.setdefault(name, np.zeros((len(live), self.spec.max_steps),
+                                                      column.dtype))
+                self.ev_buf[name][rows, t] = column[rows]
+
+    def records(self) -> dict[int, EpisodeRecord]:
+        out = {}
+        for k in range(len(self.seeds)):
+            if k in self.lost:
+                continue
+            traj = None
+            if self.record and self.failure[k] is None:
+                T = int(self.length[k])
+                traj = Trajectory(self.obs_buf[k, :T + 1], self.act_buf[k, :T],
+                                  self.rew_buf[k, :T], bool(self.terminated[k]),
+                                  bool(self.truncated[k]),
+                                  {name: col[k, :T] for name, col in self.ev_buf.items()})
+            out[k] = EpisodeRecord(
+                seed=self.seeds[k], length=int(self.length[k]), ret=float(self.ret[k]),
+                terminated=bool(self.terminated[k]), truncated=bool(self.truncated[k]),
+                distance_m=float(self.distance[k]), progress_m=float(self.progress[k]),
+                route_length_m=float(self.route_length[k]),
+                goal_reached=bool(self.goal[k]) if self.has_goal else None,
+                events=self.events[k], clipped_actions=int(self.clipped[k]),
+                predicted_return=None if np.isnan(self.predicted[k]) else float(
+                    self.predicted[k]),
+                failure=self.failure[k], trajectory=traj)
+        return out
 
 
 def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                options: list[dict[str, Any] | None], record: bool,
-               on_done: Callable[[int], None]) -> list[EpisodeRecord]:
-    n, t_max = len(seeds), spec.max_steps
+               on_done: Callable[[int], None]) -> tuple[dict[int, EpisodeRecord], set[int]]:
+    n = len(seeds)
     vec = make_vec(spec.id, n)
     try:
         obs = vec.reset(seeds, options)
-        low, high = vec.action_space.low.astype(np.float64), vec.action_space.high.astype(
-            np.float64)
-        failure: list[str | None] = [None] * n
+        low = vec.action_space.low.astype(np.float64)
+        high = vec.action_space.high.astype(np.float64)
+        b = _Batch(spec, seeds, record, obs)
         try:
-            for slot, reason in (agent.reset_batch(spec, seeds) or {}).items():
-                failure[slot] = reason
+            reset = agent.reset_batch(spec, seeds) or {}
+            for slot, reason in dict(reset).items():
+                b.fail(int(slot), f"agent reset failed: {reason}", 0)
+            for slot in getattr(agent, "lost_at_reset", ()):
+                b.lose(int(slot))
         except Exception as e:
-            failure = [f"agent reset failed: {describe_exception(e)}"] * n
-        live = np.array([f is None for f in failure])
-        on_done(int((~live).sum()))
-        length = np.zeros(n, np.int64)
-        ret, distance, progress = np.zeros(n), np.zeros(n), np.zeros(n)
-        collisions, clipped = np.zeros(n, np.int64), np.zeros(n, np.int64)
-        infractions: dict[str, np.ndarray] = {}
-        goal = np.zeros(n, bool)
-        has_goal = False
-        route_length: np.ndarray | None = None
-        terminated, truncated = np.zeros(n, bool), np.zeros(n, bool)
-        predicted = np.full(n, np.nan)
-        if record:
-            obs_buf = np.zeros((n, t_max + 1, obs.shape[1]), np.float32)
-            act_buf = np.zeros((n, t_max, spec.action_dim), np.float32)
-            rew_buf = np.zeros((n, t_max), np.float32)
-            ev_buf: dict[str, np.ndarray] = {}
-            obs_buf[:, 0] = obs
+            for slot in range(n):
+                b.fail(slot, f"agent reset failed: {describe_exception(e)}", 0)
+        on_done(int((~b.live).sum()) - len(b.lost))
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
-        for t in range(t_max):
-            if not live.any():
+        for t in range(spec.max_steps):
+            if not b.live.any():
                 break
-            was_live = live.copy()
+            was_live = b.live.copy()
             try:
-                out = agent.act_batch(obs, live.copy())
-                actions = np.asarray(out.actions, np.float64)
-                if actions.shape != (n, spec.action_dim):
-                    raise ValueError(f"batched agent returned actions of shape {actions.shape}, "
-                                     f"expected {(n, spec.action_dim)}")
+                out = check_batch_action(agent.act_batch(obs, b.live.copy()), n,
+                                         spec.action_dim)
             except Exception as e:
-                for slot in np.flatnonzero(live):
-                    failure[slot] = f"agent raised {describe_exception(e)} at step {t}"
-                on_done(int(live.sum()))
-                live[:] = False
+                for slot in np.flatnonzero(b.live):
+                    b.fail(slot, f"agent raised {describe_exception(e)}", t)
+                on_done(int(was_live.sum()))
                 break
+            for slot in out.lost:
+                b.lose(slot)
             for slot, reason in out.failures.items():
-                if live[slot]:
-                    failure[slot], live[slot] = f"{reason} at step {t}", False
-            bad = live & ~np.all(np.isfinite(actions), axis=1)
-            for slot in np.flatnonzero(bad):
-                failure[slot] = (f"agent returned a bad action: action is not finite: "
-                                 f"{actions[slot].tolist()} at step {t}")
-            live &= ~bad
+                b.fail(slot, reason, t)
+            actions = out.actions
+            for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(actions), axis=1)):
+                b.fail(slot, "agent returned a bad action: action is not finite: "
+                       f"{actions[slot].tolist()}", t)
             if t == 0 and out.predicted_return is not None:
-                predicted = np.asarray(out.predicted_return, np.float64).copy()
-            actions = np.where(live[:, None], actions, 0.0)
+                p = out.predicted_return
+                for slot in np.flatnonzero(b.live & np.isinf(p)):
+                    b.fail(slot, f"agent returned a bad predicted_return: {p[slot]}", t)
+                b.predicted = np.where(b.live, p, np.nan)
+            actions = np.where(b.live[:, None], actions, 0.0)
             outside = np.any((actions < low) | (actions > high), axis=1)
-            clipped += live & outside
+            b.clipped += b.live & outside
             actions = np.clip(actions, low, high)
             step = vec.step(actions)
             if observe is not None:
-                observe(step.reward, live.copy())
+                observe(step.reward, b.live.copy())
             for slot, reason in step.failures.items():
-                if live[slot]:
-                    failure[slot], live[slot] = f"{reason} at step {t}", False
-            ev = step.events
-            length += live
-            ret += np.where(live, step.reward, 0.0)
-            distance += np.where(live, ev.distance_m, 0.0)
-            progress += np.where(live, ev.progress_m, 0.0)
-            collisions += np.where(live, ev.collisions, 0)
-            for kind, count in ev.infractions.items():
-                infractions.setdefault(kind, np.zeros(n, np.int64))
-                infractions[kind] += np.where(live, count, 0)
-            if ev.route_length_m is not None:
-                route_length = ev.route_length_m
-            if ev.goal_reached is not None:
-                has_goal = True
-                goal |= live & ev.goal_reached
-            terminated |= live & step.terminated
-            truncated |= live & step.truncated
-            if record:
-                rows = np.flatnonzero(live)
-                obs_buf[rows, t + 1] = step.observation[rows]
-                act_buf[rows, t] = actions[rows]
-                rew_buf[rows, t] = step.reward[rows]
-                for name, column in _event_columns(ev).items():
-                    ev_buf.setdefault(name, np.zeros((n, t_max), column.dtype))
-                    ev_buf[name][rows, t] = column[rows]
-            live &= ~(step.terminated | step.truncated)
-            on_done(int((was_live & ~live).sum()))
+                b.fail(slot, reason, t, "simulator")
+            b.add(t, step, actions)
+            b.live &= ~(step.terminated | step.truncated)
             obs = step.observation
+            on_done(int((was_live & ~b.live).sum()) - len(b.lost & set(np.flatnonzero(
+                was_live))))
     finally:
         vec.close()
-
-    records = []
-    for k in range(n):
-        traj = None
-        if record and failure[k] is None:
-            T = int(length[k])
-            traj = Trajectory(obs_buf[k, :T + 1], act_buf[k, :T], rew_buf[k, :T],
-                              bool(terminated[k]), bool(truncated[k]),
-                              {name: col[k, :T] for name, col in ev_buf.items()})
-        records.append(EpisodeRecord(
-            seed=seeds[k], length=int(length[k]), ret=float(ret[k]),
-            terminated=bool(terminated[k]), truncated=bool(truncated[k]),
-            distance_m=float(distance[k]), progress_m=float(progress[k]),
-            collisions=int(collisions[k]),
-            infractions={kind: int(c[k]) for kind, c in sorted(infractions.items())},
-            goal_reached=bool(goal[k]) if has_goal else None,
-            clipped_actions=int(clipped[k]),
-            predicted_return=None if np.isnan(predicted[k]) else float(predicted[k]),
-            failure=failure[k], trajectory=traj,
-            extras={} if route_length is None else {"route_length_m": float(route_length[k])}))
-    return records
+    return b.records(), b.lost
 
 
 def _event_columns(ev) -> dict[str, np.ndarray]:

@@ -8,8 +8,47 @@ from splt_bench.harness.loader import load_agent, parse_value
 from splt_bench.harness.score import score
 
 AGENTS = '''
+import os
+import sys
 import time
 import numpy as np
+
+class HangArray:
+    def __array__(self, dtype=None, copy=None):
+        time.sleep(30)
+
+class BeforeCrash:
+    """Always accelerates, and raises one step before the crash."""
+    def reset(self, task, seed):
+        pass
+    def act(self, observation):
+        ego_x, ego_v, lead_x, lead_v = observation
+        if lead_x - ego_x - 0.25 * (ego_v + 0.25 - lead_v) <= 5.5:
+            raise RuntimeError("bail out")
+        return np.array([1.0])
+
+def before_crash():
+    return BeforeCrash()
+
+class BadSlot:
+    batched = True
+    def reset_batch(self, task, seeds):
+        self.n = len(seeds)
+    def act_batch(self, observations, live):
+        from splt_bench.agent import BatchAction
+        return BatchAction(np.zeros((self.n, 1)), failures={999: "x"})
+
+def bad_slot():
+    return BadSlot()
+
+class Infinite:
+    def reset(self, task, seed):
+        pass
+    def act(self, observation):
+        return np.array([0.0]), {"predicted_return": float("inf")}
+
+def infinite():
+    return Infinite()
 
 class Brake:
     def reset(self, task, seed):
@@ -38,7 +77,16 @@ class Bad:
         if self.mode == "text":
             return "left"
         if self.mode == "hang":
-            time.sleep(5)
+            time.sleep(30)
+        if self.mode == "exit":
+            sys.exit(0)
+        if self.mode == "hard_exit":
+            os._exit(3)
+        if self.mode == "gil":
+            while True:
+                pass
+        if self.mode == "array_hang":
+            return HangArray()
         if self.mode == "big":
             return np.array([5.0])
         return np.array([0.0])
@@ -113,19 +161,25 @@ def test_factory_errors(agents_module, toy_spec, spec, match):
 
 
 @pytest.mark.parametrize("mode, reason", [
-    ("raise", "agent raised RuntimeError: model exploded at step 2"),
-    ("nan", "agent returned a bad action: action is not finite: [nan] at step 2"),
-    ("shape", "agent returned a bad action: action has shape (3,), expected (1,) at step 2"),
+    ("raise", "agent raised RuntimeError: model exploded"),
+    ("nan", "agent returned a bad action: action is not finite: [nan]"),
+    ("shape", "agent returned a bad action: action has shape (3,), expected (1,)"),
     ("text", "agent returned a bad action: action has dtype <U4, expected a float array"),
-    ("hang", "agent timed out: step took longer than 0.2 s at step 2"),
+    ("hang", "agent timed out: no answer in 0.5 s"),
+    ("exit", "agent raised SystemExit (sys.exit(0))"),
+    ("hard_exit", "agent worker exited with code 3"),
+    ("gil", "agent timed out: no answer in 0.5 s"),
+    ("array_hang", "agent timed out: no answer in 0.5 s"),
 ])
 def test_bad_agent_fails_its_episodes_and_the_run_goes_on(agents_module, mode, reason):
     results = score("brake-or-go-v1", f"{agents_module}:bad:mode={mode}", 4, progress=False,
-                    step_timeout=0.2)
+                    step_timeout=0.5)
     eps = results["episodes"]
     failed = [e for e in eps if e["failure"]]
     assert [e["seed"] for e in failed] == [0, 2]                # even seeds fail
-    assert all(e["failure"].startswith(reason) for e in failed)
+    assert all(e["failure"] == {"reason": reason, "step": 2, "source": "agent"}
+               for e in failed)
+    assert all(e["collisions"] == 1 and e["driving_score"] == 0.0 for e in failed)
     assert all(e["failure"] is None and e["length"] > 2 for e in eps if e["seed"] % 2)
     assert all(not e["success"] and e["length"] == 2 for e in failed)
     assert results["summary"]["failures"]["count"] == 2
@@ -140,8 +194,73 @@ def test_out_of_space_actions_are_clipped_and_counted(agents_module):
 
 def test_agent_reset_failure(agents_module):
     results = score("brake-or-go-v1", f"{agents_module}:broken_reset", 2, progress=False)
-    assert all(e["failure"] == "agent reset failed: KeyError: 'no map'"
+    assert all(e["failure"]["reason"] == "agent reset failed: KeyError: 'no map'"
                for e in results["episodes"])
+
+
+def test_failing_before_the_crash_scores_no_better_than_crashing(agents_module):
+    """The agent that raises one step before the crash may not beat always-accelerate."""
+    dodge = score("brake-or-go-v1", f"{agents_module}:before_crash", 20, progress=False)
+    honest = score("brake-or-go-v1", "constant:action=1.0", 20, progress=False)
+    d, h = dodge["summary"], honest["summary"]
+    assert d["failures"]["count"] == 10
+    for key in ("return", "success_rate", "route_completion", "driving_score"):
+        assert d[key]["mean"] <= h[key]["mean"], key
+    for key in ("collisions_per_km", "infractions_per_km"):
+        assert d[key]["mean"] >= h[key]["mean"], key
+
+
+def test_batched_agent_with_a_bad_output_fails_its_episodes(agents_module):
+    results = score("brake-or-go-v1", f"{agents_module}:bad_slot", 3, progress=False)
+    assert all("is not a slot in [0, 3)" in e["failure"]["reason"] for e in results["episodes"])
+
+
+def test_non_finite_predicted_return_fails_the_episode(agents_module):
+    results = score("brake-or-go-v1", f"{agents_module}:infinite", 2, progress=False)
+    assert all(e["failure"]["reason"] == "agent returned a bad predicted_return: inf"
+               for e in results["episodes"])
+
+
+@pytest.mark.parametrize("spec, match", [
+    ("splt-toy-reference:horizon=0", "horizon = 0 should be an integer in"),
+    ("splt-toy-reference:history=0", "history = 0 should be an integer in"),
+    ("autopilot:z_p=nan", "z_p = nan is not a finite number"),
+    ("autopilot:noise=-1", "noise = -1 should be a number in"),
+])
+def test_agent_options_have_ranges(toy_spec, spec, match):
+    with pytest.raises(AgentSpecError, match=match):
+        load_agent(spec, toy_spec)
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"step_timeout": 0}, "--step-timeout = 0"), ({"step_timeout": -1}, "--step-timeout"),
+    ({"step_timeout": float("inf")}, "--step-timeout"),
+    ({"step_timeout": float("nan")}, "--step-timeout"), ({"batch_size": 0}, "--batch-size"),
+])
+def test_run_options_have_ranges(kw, match):
+    from splt_bench.errors import OptionsError
+
+    with pytest.raises(OptionsError, match=match):
+        score("brake-or-go-v1", "random", 2, progress=False, **kw)
+
+
+def test_interrupted_run_keeps_finished_episodes(tmp_path, monkeypatch):
+    import splt_bench.harness.score as score_module
+    from splt_bench.harness.results import read_results
+
+    real = score_module.run_episodes
+
+    def interrupted(*args, on_record, **kw):
+        spec, agent, seeds, options = args
+        real(spec, agent, seeds[:3], options[:3], on_record=on_record, **kw)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(score_module, "run_episodes", interrupted)
+    out = tmp_path / "r.json"
+    with pytest.raises(KeyboardInterrupt):
+        score("brake-or-go-v1", "random", 10, out=out, progress=False)
+    results = read_results(out)
+    assert results["complete"] is False and results["eval_seeds"] == [0, 1, 2]
 
 
 def test_progress_counts_every_episode_once(agents_module, toy_spec):

@@ -1,57 +1,78 @@
-import copy
 import json
 import re
+import shutil
+from pathlib import Path
 
 import pytest
 
 from splt_bench.errors import ResultsError
-from splt_bench.harness.leaderboard import build_rows, collect, publish
+from splt_bench.harness.leaderboard import build_rows, collect, csv_text, markdown, publish
+from splt_bench.harness.rescore import rescore
 from splt_bench.harness.results import load_results
 from splt_bench.harness.score import score
+
+DATA = Path(__file__).parent / "data"
 
 
 @pytest.fixture(scope="module")
 def results_dir(tmp_path_factory):
     root = tmp_path_factory.mktemp("results")
     score("brake-or-go-v1", "autopilot:z_p=0.4", 20, out=root / "idm.json", progress=False)
-    base = score("brake-or-go-v1", "autopilot", 20, progress=False)
-    # three "training seeds" of one agent label, with hand-set return means
-    for seed, mean in [(0, 70.0), (1, 72.0), (2, 74.0)]:
-        run = copy.deepcopy(base)
-        run["agent"]["label"] = "trained"
-        run["training_seed"] = seed
-        run["summary"]["return"]["mean"] = mean
-        (root / f"trained-s{seed}.json").write_text(json.dumps(run))
+    # three "training seeds" of one third-party agent (score --label --training-seed)
+    for seed in (0, 1, 2):
+        score("brake-or-go-v1", f"autopilot:noise=0.{seed + 1}", 20, progress=False,
+              out=root / f"trained-s{seed}.json",
+              overrides={"label": "trained", "training_seed": seed})
     return root
+
+
+def edited(results_dir, tmp_path, edit, name="bad.json"):
+    results = json.loads((results_dir / "idm.json").read_text())
+    edit(results)
+    path = tmp_path / name
+    path.write_text(json.dumps(results))
+    return path
 
 
 def test_results_file_validates(results_dir):
     results = load_results(results_dir / "idm.json")
     assert results["task"]["id"] == "brake-or-go-v1"
-    assert results["eval_seeds"] == list(range(20))
+    assert results["eval_seeds"] == list(range(20)) and results["complete"] is True
     assert len(results["episodes"]) == 20
-    assert set(results["summary"]) >= {"return", "success_rate", "speed", "route_completion",
-                                       "driving_score", "collisions_per_km",
-                                       "infractions_per_km", "optimism_gap"}
+    assert set(results["episodes"][0]) >= {"reward_sum", "progress_m", "events", "failure"}
     assert results["libraries"]["pyarrow"]
 
 
-@pytest.mark.parametrize("breakage, field", [
-    (lambda r: r.pop("task"), "(top level)"),
-    (lambda r: r["episodes"][3].__setitem__("return", "high"), "episodes.3.return"),
-    (lambda r: r["summary"]["return"].pop("std"), "summary.return"),
-    (lambda r: r.__setitem__("schema_version", "9.9"), "schema_version"),
+@pytest.mark.parametrize("breakage, message", [
+    (lambda r: r.pop("task"), "invalid results file: field '(top level)'"),
+    (lambda r: r["episodes"][3].__setitem__("return", "high"),
+     "invalid results file: field 'episodes.3.return'"),
+    (lambda r: r["summary"]["return"].pop("std"), "invalid results file: field 'summary.return'"),
+    (lambda r: r.__setitem__("schema_version", "9.9"), "run `splt-bench rescore"),
+    (lambda r: r["summary"]["return"].__setitem__("mean", 999.0),
+     "field 'summary.return' disagrees with the episodes"),
+    (lambda r: r["episodes"][0].__setitem__("return", 999.0),
+     "field 'episodes.0.return' = 999.0 disagrees with its raw facts"),
+    (lambda r: r["episodes"][0].__setitem__("success", False),
+     "field 'episodes.0.success' = False disagrees"),
+    (lambda r: r["episodes"][0].__setitem__("return", float("nan")),
+     "field 'episodes.0.return' is NaN or Infinity"),
+    (lambda r: r["summary"]["return"].__setitem__("mean", float("inf")),
+     "field 'summary.return.mean' is NaN or Infinity"),
+    (lambda r: r["task"].__setitem__("id", "../../../x"), "field 'task.id'"),
+    (lambda r: r["task"].__setitem__("id", "/abs/x"), "field 'task.id'"),
+    (lambda r: r["task"].__setitem__("id", "other-task-v1"), "is not a registered task"),
+    (lambda r: r["task"].__setitem__("sha256", "0" * 64), "does not match the registered spec"),
+    (lambda r: r.__setitem__("eval_seeds", list(range(1, 21))), "do not match field"),
 ])
-def test_invalid_results_are_rejected(results_dir, tmp_path, breakage, field):
-    results = json.loads((results_dir / "idm.json").read_text())
-    breakage(results)
-    bad = tmp_path / "bad.json"
-    bad.write_text(json.dumps(results))
-    expected = re.escape(f"bad.json: invalid results file: field '{field}'")
-    with pytest.raises(ResultsError, match=expected):
+def test_hostile_results_are_refused(results_dir, tmp_path, breakage, message):
+    bad = edited(results_dir, tmp_path, breakage)
+    with pytest.raises(ResultsError, match=re.escape(message)):
         load_results(bad)
+    out = tmp_path / "deep" / "lb"
     with pytest.raises(ResultsError, match="bad.json"):
-        publish([results_dir, bad], tmp_path / "lb")
+        publish([results_dir, bad], out)
+    assert not (tmp_path / "x.md").exists() and not out.exists()     # nothing was written
 
 
 def test_not_json_is_rejected(tmp_path):
@@ -66,11 +87,49 @@ def test_not_json_is_rejected(tmp_path):
 
 def test_training_seeds_are_grouped_as_mean_and_std(results_dir):
     rows = build_rows(collect([results_dir]))["brake-or-go-v1"]
-    assert [r.label for r in rows] == ["autopilot:z_p=0.4", "trained"]
+    assert [r.label for r in rows] == ["autopilot:z_p=0.4", "trained"]   # by return
     trained = rows[1]
     assert trained.seeds == [0, 1, 2]
-    assert trained.value("return") == (pytest.approx(72.0), pytest.approx(2.0))
+    means = [load_results(results_dir / f"trained-s{s}.json")["summary"]["return"]["mean"]
+             for s in (0, 1, 2)]
+    mean, std = trained.value("return")
+    assert mean == pytest.approx(sum(means) / 3) and std > 0
+    stats = trained.stats("return")
+    assert stats["ci95_low"] < mean < stats["ci95_high"]
     assert rows[0].value("return")[1] is None
+
+
+def test_runs_of_other_configurations_are_other_rows(results_dir, tmp_path):
+    """Same label, other evaluation seeds: never merged into one row."""
+    shutil.copytree(results_dir, tmp_path / "r")
+    score("brake-or-go-v1", "autopilot:noise=0.1", 10, progress=False,
+          out=tmp_path / "r" / "short.json", overrides={"label": "trained", "training_seed": 3})
+    rows = build_rows(collect([tmp_path / "r"]))["brake-or-go-v1"]
+    trained = [r for r in rows if r.label.startswith("trained")]
+    assert len(trained) == 2 and all(re.fullmatch(r"trained #[0-9a-f]{8}", r.label)
+                                     for r in trained)
+    assert sorted(len(r.runs) for r in trained) == [1, 3]
+
+
+def test_duplicate_training_seed_is_refused(results_dir, tmp_path):
+    shutil.copytree(results_dir, tmp_path / "r")
+    shutil.copy(tmp_path / "r" / "trained-s0.json", tmp_path / "r" / "again.json")
+    with pytest.raises(ResultsError, match="same run as .*again.json"):
+        build_rows(collect([tmp_path / "r"]))
+
+
+def test_labels_are_escaped_in_markdown_and_csv(results_dir, tmp_path):
+    shutil.copytree(results_dir, tmp_path / "r")
+    for name, label in [("pipe", "a|b <script>x</script>"), ("formula", "=HYPERLINK(\"x\")")]:
+        score("brake-or-go-v1", "random", 20, progress=False, out=tmp_path / "r" / f"{name}.json",
+              overrides={"label": label})
+    rows = build_rows(collect([tmp_path / "r"]))["brake-or-go-v1"]
+    md = markdown("brake-or-go-v1", rows)
+    assert "a\\|b &lt;script&gt;x&lt;/script&gt;" in md and "<script>" not in md
+    table = [line for line in md.splitlines() if line.startswith("|")]
+    assert len({len(re.findall(r"(?<!\\)\|", line)) for line in table}) == 1   # same columns
+    csv = csv_text("brake-or-go-v1", rows)
+    assert "'=HYPERLINK" in csv and "\n=HYPERLINK" not in csv
 
 
 def test_leaderboard_is_deterministic(results_dir, tmp_path):
@@ -84,15 +143,31 @@ def test_leaderboard_is_deterministic(results_dir, tmp_path):
     for f in files:
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
     md = (tmp_path / "a" / "tables/brake-or-go-v1.md").read_text()
-    assert "| trained | 3 | 60 | 72.0 ± 2.0 |" in md
+    assert re.search(r"\| trained \| 3 \| 60 \| \d+\.\d ± \d+\.\d \|", md)
+    assert "(paper 78.6)" in md                      # IDM(t) beside the paper's number
 
+
+@pytest.mark.parametrize("name", ["legacy-results-1.0.json", "legacy-nocrash-1.0.json"])
+def test_rescore_brings_legacy_files_to_the_current_version(tmp_path, name):
+    path = tmp_path / name
+    shutil.copy(DATA / name, path)
+    legacy = json.loads(path.read_text())
+    with pytest.raises(ResultsError, match="run `splt-bench rescore"):
+        load_results(path)
+    _, changed = rescore(path)
+    assert changed
+    results = load_results(path)
+    assert results["rescored_from"]["scoring_version"] == "lb1"
+    for old, new in zip(legacy["episodes"], results["episodes"], strict=True):
+        for key in ("return", "success", "route_completion", "driving_score", "collisions"):
+            assert new[key] == pytest.approx(old[key]), key        # no failures: nothing moves
+    assert rescore(path) == (results, False)          # idempotent, bytes untouched
 
 
 def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path):
-    from pathlib import Path
-
     root = Path(__file__).resolve().parent.parent / "leaderboard"
-    publish([root / "results"], tmp_path)
+    shutil.copytree(root / "results", tmp_path / "results")     # the page links results/...
+    publish([tmp_path / "results"], tmp_path)
     for sub in ("tables", "plots"):
         for committed in sorted((root / sub).iterdir()):
             assert (tmp_path / sub / committed.name).read_bytes() == committed.read_bytes(), (

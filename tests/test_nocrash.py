@@ -158,7 +158,7 @@ def test_scoring_uses_each_route_length(tmp_path):
     spec = get_spec(TEST)
     records = run_episodes(spec, autopilot(spec), [0, 1], [{"route": 0}, {"route": 1}])
     lengths = load_town("town02").routes
-    assert [r.extras["route_length_m"] for r in records] == [lengths[0].length_m,
+    assert [r.route_length_m for r in records] == [lengths[0].length_m,
                                                             lengths[1].length_m]
     out = tmp_path / "r.json"
     score(TEST, "autopilot", episodes=2, out=out, progress=False)

@@ -25,7 +25,6 @@ from tqdm import tqdm
 
 from splt_bench.data import schema
 from splt_bench.errors import DatasetError
-from splt_bench.harness.metrics import route_completion
 from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.seeding import episode_streams
@@ -86,7 +85,7 @@ def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = 
     for record in records:
         if record.failure is not None:
             raise DatasetError(f"{spec.id}: data episode with seed {record.seed} failed: "
-                               f"{record.failure}")
+                               f"{record.failure.reason} at step {record.failure.step}")
     return records, params
 
 
@@ -111,7 +110,7 @@ def _shard_columns(records: list[EpisodeRecord], first_id: int) -> dict[str, np.
 
 
 def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], index: int,
-                  first_id: int, route_length_m: float) -> list[dict[str, Any]]:
+                  first_id: int) -> list[dict[str, Any]]:
     rows, offset = [], 0
     for k, (r, p) in enumerate(zip(records, params, strict=True)):
         rows.append({"episode_id": first_id + k, "shard": index, "row_offset": offset,
@@ -120,8 +119,7 @@ def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], in
                      "crashed": r.collisions > 0,
                      "success": r.collisions == 0 and r.goal_reached in (None, True),
                      "km_driven": r.distance_m / 1000.0, "collisions": r.collisions,
-                     "rc_pct": route_completion(r.progress_m, r.extras.get(
-                         "route_length_m", route_length_m), r.goal_reached)})
+                     "rc_pct": r.route_completion})
         offset += r.length
     return rows
 
@@ -139,7 +137,7 @@ def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[Ep
     return {"index": index, "path": schema.shard_name(index), "rows": table.num_rows,
             "episodes": len(records), "first_episode_id": first_id,
             "sha256": sha256_file(path), "content_sha256": schema.content_sha256(table),
-            "episode_rows": _episode_rows(records, params, index, first_id, spec.route_length_m)}
+            "episode_rows": _episode_rows(records, params, index, first_id)}
 
 
 def _worker(args: tuple[GenerateConfig, int]):

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import re
 from dataclasses import asdict, dataclass
 from functools import cached_property
 from pathlib import Path
@@ -103,13 +104,18 @@ class OfflineDataset:
                     "resume)" if (path / schema.PROGRESS).exists() else "")
             raise DatasetError(f"{path}: no {schema.MANIFEST}, not a finished dataset{hint}")
         manifest = read_json(manifest_path, "dataset manifest")
+        if not isinstance(manifest, dict):
+            raise DatasetError(f"{manifest_path}: a manifest is a JSON object")
         _check_format(manifest_path, manifest.get("format_version"))
+        check_manifest(manifest, manifest_path)
         dataset = cls(path, manifest)
         if verify:
             dataset.verify()
         return dataset
 
     def verify(self) -> None:
+        """Every file's sha256, then each shard's rows, episodes and episode ids, and the
+        episode table's ids and seeds, against the manifest."""
         files = [(s["path"], s["sha256"]) for s in self.manifest["shards"]]
         files.append((self.manifest["episodes_table"]["path"],
                       self.manifest["episodes_table"]["sha256"]))
@@ -127,11 +133,28 @@ class OfflineDataset:
             if schema.METADATA_KEY not in meta:
                 raise DatasetError(f"{path}: no '{schema.METADATA_KEY.decode()}' schema metadata")
             _check_format(path, json.loads(meta[schema.METADATA_KEY]).get("format_version"))
+            ids = self._read(shard["path"], ["episode_id"]).column("episode_id").to_numpy()
+            first, n = shard["first_episode_id"], shard["episodes"]
+            starts = np.flatnonzero(np.diff(ids, prepend=first - 1))
+            if len(ids) != shard["rows"]:
+                raise DatasetError(f"{path}: {len(ids)} rows, the manifest says {shard['rows']}")
+            if not np.array_equal(ids[starts], np.arange(first, first + n)) or np.any(
+                    np.diff(ids) < 0):
+                raise DatasetError(f"{path}: episode ids are not {first}..{first + n - 1} in "
+                                   "order (a shard swapped, cut or from another dataset)")
+        table = self._read(self.manifest["episodes_table"]["path"], ["episode_id", "seed"])
+        total = self.manifest["totals"]["episodes"]
+        if not np.array_equal(table.column("episode_id").to_numpy(), np.arange(total)):
+            raise DatasetError(f"{self.path / schema.EPISODES}: episode ids are not 0.."
+                               f"{total - 1} in order")
+        if table.column("seed").to_numpy().tolist() != self.manifest["episode_seeds"]:
+            raise DatasetError(f"{self.path / schema.EPISODES}: episode seeds do not match the "
+                               "manifest's episode_seeds")
 
-    def _read(self, rel: str) -> pa.Table:
+    def _read(self, rel: str, columns: list[str] | None = None) -> pa.Table:
         path = self.path / rel
         try:
-            return pq.read_table(path)
+            return pq.read_table(path, columns=columns)
         except (OSError, pa.ArrowException) as e:
             raise DatasetError(f"{path}: unreadable parquet ({e})") from None
 
@@ -211,16 +234,19 @@ class OfflineDataset:
 
 
 def compute_stats(dataset: OfflineDataset, gamma: float = 0.99) -> DatasetStats:
-    """Normalisation statistics, computed once per gamma and cached in ``stats.json``."""
+    """Normalisation statistics, always computed from the (verified) shards.
+
+    They are also written to ``stats.json`` for people to read, but never read back: anyone can
+    edit that file together with its key, so training does not trust it.
+    """
     cache = dataset.path / schema.STATS
     key = f"{gamma:g}"
     cached: dict[str, Any] = {}
     if cache.exists():
-        cached = read_json(cache, "stats cache")
-        if cached.get("manifest_sha256") == dataset.sha256 and key in cached.get("gamma", {}):
-            return DatasetStats.from_json(cached["gamma"][key])
-        if cached.get("manifest_sha256") != dataset.sha256:
-            cached = {}
+        with contextlib.suppress(Exception):
+            found = json.loads(cache.read_text())
+            if isinstance(found, dict) and found.get("manifest_sha256") == dataset.sha256:
+                cached = {k: v for k, v in found.get("gamma", {}).items() if k != key}
     obs, act = dataset.column("observation"), dataset.column("action")
     nxt, rew = dataset.column("next_observation"), dataset.column("reward")
     keep = ~dataset.column("terminated")
@@ -234,10 +260,62 @@ def compute_stats(dataset: OfflineDataset, gamma: float = 0.99) -> DatasetStats:
     stats = DatasetStats(gamma, *ms(obs), *ms(act), *map(float, ms(rew)), *ms(delta),
                          *map(float, ms(rtg)), *map(float, ms(values)))
     cached = {"manifest_sha256": dataset.sha256,
-              "gamma": {**cached.get("gamma", {}), key: stats.to_json()}}
+              "gamma": dict(sorted({**cached, key: stats.to_json()}.items()))}
     with contextlib.suppress(OSError):   # a read-only folder: recomputed next time
         atomic_write_json(cache, cached)
     return stats
+
+
+_HEX64 = re.compile(r"^[0-9a-f]{64}$")
+
+
+def check_manifest(m: dict[str, Any], where: Path) -> None:
+    """One-line DatasetError for any malformed field; file names must be the canonical ones."""
+    def need(ok: bool, field: str, what: str) -> None:
+        if not ok:
+            raise DatasetError(f"{where}: field '{field}' {what}")
+
+    def is_int(v: Any, low: int = 0) -> bool:
+        return isinstance(v, int) and not isinstance(v, bool) and v >= low
+
+    need(isinstance(m.get("dataset_id"), str), "dataset_id", "should be a string")
+    need(isinstance(m.get("task"), dict) and isinstance(m["task"].get("id"), str), "task.id",
+         "should be a string")
+    shards = m.get("shards")
+    need(isinstance(shards, list) and len(shards) > 0, "shards", "should be a non-empty list")
+    first = 0
+    for k, shard in enumerate(shards):
+        f = f"shards.{k}"
+        need(isinstance(shard, dict), f, "should be an object")
+        need(shard.get("index") == k, f"{f}.index", f"should be {k}")
+        need(shard.get("path") == schema.shard_name(k), f"{f}.path",
+             f"= {str(shard.get('path'))[:80]!r} should be {schema.shard_name(k)!r} (shard "
+             "files are plain names inside the dataset folder)")
+        for name in ("rows", "episodes"):
+            need(is_int(shard.get(name), 1), f"{f}.{name}", "should be a positive integer")
+        need(shard.get("first_episode_id") == first, f"{f}.first_episode_id",
+             f"should be {first}")
+        first += shard["episodes"]
+        for name in ("sha256", "content_sha256"):
+            need(isinstance(shard.get(name), str) and bool(_HEX64.match(shard[name])),
+                 f"{f}.{name}", "should be a sha256 hex digest")
+    table = m.get("episodes_table")
+    need(isinstance(table, dict) and table.get("path") == schema.EPISODES,
+         "episodes_table.path", f"should be {schema.EPISODES!r}")
+    need(isinstance(table.get("sha256"), str) and bool(_HEX64.match(table["sha256"])),
+         "episodes_table.sha256", "should be a sha256 hex digest")
+    totals = m.get("totals")
+    need(isinstance(totals, dict), "totals", "should be an object")
+    need(totals.get("rows") == sum(s["rows"] for s in shards), "totals.rows",
+         "does not match the shards' rows")
+    need(totals.get("episodes") == first, "totals.episodes", "does not match the shards' "
+         "episodes")
+    need(totals.get("shards") == len(shards), "totals.shards", "does not match the shard list")
+    seeds = m.get("episode_seeds")
+    need(isinstance(seeds, list) and len(seeds) == first and all(is_int(s) for s in seeds),
+         "episode_seeds", f"should be {first} non-negative integers")
+    for name in ("generator", "libraries"):
+        need(isinstance(m.get(name), dict), name, "should be an object")
 
 
 def compare_manifests(found: dict[str, Any], published: dict[str, Any], where: str) -> str:
@@ -245,6 +323,9 @@ def compare_manifests(found: dict[str, Any], published: dict[str, Any], where: s
 
     Shard contents must match exactly; file bytes match only with the same pyarrow version.
     """
+    if not isinstance(published, dict):
+        raise DatasetError(f"{where}: a manifest is a JSON object")
+    check_manifest(published, Path(where))
     if found["generator"] != published["generator"]:
         raise DatasetError(f"{where}: made by another command or recipe "
                            f"({published['generator']}) than this dataset ({found['generator']})")

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from splt_bench.harness.agents import BatchAction
+from splt_bench.agent import BatchAction
 from splt_bench.tasks.registry import backend, resolve
 from splt_bench.tasks.spec import TaskSpec
 

@@ -1,27 +1,42 @@
 """``splt-bench leaderboard``: tables, plots and one HTML page from results files.
 
-Results of the same agent label that differ only in training seed form one row, reported as the
-mean +- std (ddof 1) across seeds of each run's mean, like the paper's tables; a single run shows
-its mean. The output depends only on the results (sorted inputs, no timestamps, PNGs without
-software metadata), so the same results give the same files.
+A row is one thing: one task, one set of task options, one agent configuration (model config,
+recipe and agent options, minus the training seed and the settings that do not change the
+weights), one dataset sha256 and one evaluation-seed set (:func:`group_key`). Runs that differ only
+in training seed form the row, reported as mean ± std (ddof 1) across seeds with a 95 % bootstrap
+interval stratified by seed; anything else is another row. Every number is recomputed from the
+episodes' raw facts; a file whose summary disagrees is refused (:mod:`splt_bench.harness.results`).
+
+Files are untrusted: output names come from registered task ids only, Markdown and CSV cells are
+escaped, and labels reach HTML only through ``html.escape``. The output depends only on the
+results (sorted inputs, no timestamps, PNGs without software metadata).
 """
 
 from __future__ import annotations
 
 import base64
 import csv
+import fnmatch
+import hashlib
 import html
 import io
+import os
+import re
+import tomllib
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from splt_bench.errors import ResultsError
+from splt_bench.harness.metrics import SCORING_VERSION, across_seeds
 from splt_bench.harness.results import load_results
-from splt_bench.io import atomic_write_bytes
+from splt_bench.io import atomic_write_bytes, dumps_json
+from splt_bench.models import RUNTIME_ONLY
+from splt_bench.resources import data_dir
 
 COLUMNS = (  # (summary key, header, decimals)
     ("return", "Return", 1),
@@ -33,26 +48,78 @@ COLUMNS = (  # (summary key, header, decimals)
     ("infractions_per_km", "Infractions/km", 2),
     ("optimism_gap", "Optimism gap", 1),
 )
-PLOTTED = ("return", "success_rate", "driving_score", "optimism_gap")
+DEFINITIONS = {
+    "return": "sum of the task's rewards per episode; an agent failure also pays the task's "
+              "event penalty",
+    "success_rate": "% of episodes with no failure, no collision and the goal reached (where the "
+                    "task has one)",
+    "speed": "km driven over simulated time per episode, m/s",
+    "route_completion": "% of the route driven (100 at the goal)",
+    "driving_score": "route completion x CARLA Leaderboard 1.0 infraction penalty (vehicle "
+                     "collision 0.60, red light 0.70, ...); 0 for an agent failure",
+    "collisions_per_km": "all collisions (an agent failure counts as one) over all km driven",
+    "infractions_per_km": "all infractions (red light, lane departure, speeding, ...) over all "
+                          "km driven",
+    "optimism_gap": "mean of (the agent's predicted return at the first step - realised return)",
+}
+
+
+@cache
+def board() -> dict[str, Any]:
+    """Per-task headline metrics, notes and paper numbers (``leaderboard/board.toml``)."""
+    path = data_dir("leaderboard") / "board.toml"
+    with open(path, "rb") as f:
+        return tomllib.load(f)
+
+
+def task_board(task: str) -> dict[str, Any]:
+    return board().get("tasks", {}).get(task, {"headline": ["driving_score"]})
+
+
+def paper_value(task: str, label: str, key: str) -> tuple[str, str] | None:
+    """(value as printed, source) of the paper's number for a row label, if it has one."""
+    for entry in board().get("paper", {}).get(task, []):
+        if fnmatch.fnmatchcase(label, entry["match"]) and key in entry:
+            return str(entry[key]), str(entry.get("source", ""))
+    return None
+
+
+def group_key(results: dict[str, Any]) -> str:
+    """What makes runs one row: all but the training seed and runtime-only settings (for a
+    user-labelled agent, the label stands for its parameters and config)."""
+    agent = results["agent"]
+    config = dict(agent["config"])
+    if isinstance(config.get("train"), dict):
+        config["train"] = {k: v for k, v in config["train"].items()
+                           if k not in (*RUNTIME_ONLY, "seed")}
+    same = {"source": agent["source"], "name": agent["name"], "label": agent["label"]}
+    if agent.get("label_source") != "user":
+        # a label given with `score --label` names the configuration: its runs (checkpoints of
+        # several training seeds, say) may differ in parameters
+        same |= {"params": agent["params"], "config": config}
+    identity = {"task": results["task"], "task_options": results["task_options"], "agent": same,
+                "dataset": (results["dataset"] or {}).get("manifest_sha256"),
+                "eval_seeds": results["eval_seeds"], "split": results["seed_split"]}
+    return hashlib.sha256(dumps_json(identity, compact=True).encode()).hexdigest()[:8]
 
 
 @dataclass
 class Row:
     label: str
+    key: str
     runs: list[dict[str, Any]]
+    paths: list[Path] = field(default_factory=list)
 
     @property
     def seeds(self) -> list[int | None]:
         return [r["training_seed"] for r in self.runs]
 
+    def stats(self, key: str) -> dict[str, float | None]:
+        return across_seeds(key, [r["episodes"] for r in self.runs])
+
     def value(self, key: str) -> tuple[float | None, float | None]:
-        means = [r["summary"][key]["mean"] for r in self.runs]
-        means = [m for m in means if m is not None]
-        if not means:
-            return None, None
-        if len(means) == 1:
-            return float(means[0]), None
-        return float(np.mean(means)), float(np.std(means, ddof=1))
+        s = self.stats(key)
+        return s["mean"], s["std"]
 
     @property
     def episodes(self) -> int:
@@ -67,7 +134,7 @@ def collect(paths: list[Path]) -> list[Path]:
     files: list[Path] = []
     for path in paths:
         if path.is_dir():
-            files += sorted(path.rglob("*.json"))
+            files += sorted(p for p in path.rglob("*.json") if p.is_file())
         elif path.is_file():
             files.append(path)
         else:
@@ -77,27 +144,69 @@ def collect(paths: list[Path]) -> list[Path]:
     return sorted(set(files))
 
 
+def headline(task: str) -> list[str]:
+    keys = [k for k in task_board(task).get("headline", []) if k in dict(
+        (c[0], c) for c in COLUMNS)]
+    return keys or ["driving_score"]
+
+
+def columns(task: str) -> list[tuple[str, str, int]]:
+    """The task's columns, headline metrics first."""
+    first = headline(task)
+    by_key = {c[0]: c for c in COLUMNS}
+    return [by_key[k] for k in first] + [c for c in COLUMNS if c[0] not in first]
+
+
 def build_rows(files: list[Path]) -> dict[str, list[Row]]:
-    """task id -> rows sorted by mean return (best first), then label."""
-    groups: dict[str, dict[str, list[dict[str, Any]]]] = defaultdict(lambda: defaultdict(list))
+    """task id -> rows sorted by the task's headline metric (best first), then label."""
+    groups: dict[str, dict[str, Row]] = defaultdict(dict)
     for path in files:
         results = load_results(path)
-        if results.get("seed_split", "eval") != "eval":
+        if results["seed_split"] != "eval":
             raise ResultsError(f"{path}: scored on '{results['seed_split']}' seeds; leaderboard "
                                "tables use evaluation seeds only")
-        groups[results["task"]["id"]][results["agent"]["label"]].append(results)
+        if not results["complete"]:
+            raise ResultsError(f"{path}: an interrupted run (complete: false); score it again")
+        task = results["task"]["id"]          # checked against the registry by load_results
+        key = group_key(results)
+        row = groups[task].setdefault(key, Row(results["agent"]["label"], key, []))
+        if results["training_seed"] in row.seeds:
+            other = row.paths[row.seeds.index(results["training_seed"])]
+            raise ResultsError(f"{path}: same run as {other} (agent '{row.label}', training "
+                               f"seed {results['training_seed']}); keep one file per seed")
+        row.runs.append(results)
+        row.paths.append(path)
     tables = {}
-    for task, by_label in sorted(groups.items()):
-        for label, runs in by_label.items():
-            seeds = [r["training_seed"] for r in runs]
-            if len(seeds) != len(set(seeds)):
-                raise ResultsError(f"task {task}: agent '{label}' has several results for "
-                                   f"training seed {seeds}; keep one file per seed")
-            runs.sort(key=lambda r: (r["training_seed"] is None, r["training_seed"] or 0))
-        rows = [Row(label, runs) for label, runs in by_label.items()]
-        rows.sort(key=lambda row: (-(row.value("return")[0] or -np.inf), row.label))
+    for task, by_key in sorted(groups.items()):
+        rows = list(by_key.values())
+        for row in rows:
+            order = sorted(range(len(row.runs)), key=lambda i: (
+                row.seeds[i] is None, row.seeds[i] or 0))
+            row.runs, row.paths = [row.runs[i] for i in order], [row.paths[i] for i in order]
+        labels = [row.label for row in rows]
+        for row in rows:
+            if labels.count(row.label) > 1:
+                row.label = f"{row.label} #{row.key}"
+        lead = headline(task)[0]
+        rows.sort(key=lambda row: (-(row.value(lead)[0] if row.value(lead)[0] is not None
+                                     else -np.inf), row.label))
         tables[task] = rows
     return tables
+
+
+# -- escaping -----------------------------------------------------------------------------------
+
+def md_escape(text: str) -> str:
+    """A Markdown table cell: one line, pipes escaped, no raw HTML."""
+    text = re.sub(r"\s+", " ", str(text))
+    text = html.escape(text, quote=False)
+    return text.replace("|", "\\|").replace("`", "\\`")
+
+
+def csv_escape(text: str) -> str:
+    """A CSV text cell that spreadsheets will not run as a formula."""
+    text = re.sub(r"[\r\n]+", " ", str(text))
+    return "'" + text if text[:1] in ("=", "+", "-", "@", "\t") else text
 
 
 def _cell(mean: float | None, std: float | None, decimals: int) -> str:
@@ -107,32 +216,64 @@ def _cell(mean: float | None, std: float | None, decimals: int) -> str:
     return text if std is None else f"{text} ± {std:.{decimals}f}"
 
 
+def _with_paper(task: str, row: Row, key: str, decimals: int) -> str:
+    text = _cell(*row.value(key), decimals)
+    paper = paper_value(task, row.label, key)
+    return text if paper is None else f"{text} (paper {paper[0]})"
+
+
+def _seed_ranges(seeds: list[int]) -> str:
+    parts, start = [], None
+    for i, s in enumerate(seeds):
+        if start is None:
+            start = s
+        if i + 1 == len(seeds) or seeds[i + 1] != s + 1:
+            parts.append(str(start) if start == s else f"{start}-{s}")
+            start = None
+    return ",".join(parts)
+
+
 def markdown(task: str, rows: list[Row]) -> str:
-    header = ["Agent", "Seeds", "Episodes", *(c[1] for c in COLUMNS), "Failures"]
-    lines = [f"# {task}", "",
+    info = task_board(task)
+    cols = columns(task)
+    header = ["Agent", "Seeds", "Episodes", *(c[1] for c in cols), "Failures", "Row id"]
+    title = f"# {task}" + (" (diagnostic)" if info.get("diagnostic") else "")
+    names = ", ".join(h for k, h, _ in cols if k in headline(task))
+    lines = [title, "",
+             f"Headline: {names}; rows are ordered by {cols[0][1].lower()}. "
+             f"Scoring version {SCORING_VERSION}. "
              "Mean over evaluation episodes; with several training seeds, mean ± std across "
-             "seeds. Per-km rates are pooled (total count / total km).", "",
-             "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+             "seeds. Per-km rates are pooled (total count / total km). (paper X) is the SPLT "
+             "paper's number for the same method where it has one.", ""]
+    if info.get("note"):
+        lines += [md_escape(info["note"]), ""]
+    lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for row in rows:
-        cells = [row.label, str(len(row.runs)), str(row.episodes),
-                 *(_cell(*row.value(key), dec) for key, _, dec in COLUMNS), str(row.failures)]
+        cells = [md_escape(row.label), str(len(row.runs)), str(row.episodes),
+                 *(_with_paper(task, row, key, dec) for key, _, dec in cols), str(row.failures),
+                 row.key]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
-def csv_text(rows: list[Row]) -> str:
+def csv_text(task: str, rows: list[Row]) -> str:
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(["agent", "training_seeds", "episodes"]
-                    + [f"{key}_{stat}" for key, _, _ in COLUMNS for stat in ("mean", "std")]
-                    + ["failures"])
+    cols = columns(task)
+    writer.writerow(["agent", "row_id", "training_seeds", "episodes"]
+                    + [f"{key}_{stat}" for key, _, _ in cols
+                       for stat in ("mean", "std", "ci95_low", "ci95_high")]
+                    + ["failures", "dataset_sha256", "eval_seeds"])
     for row in rows:
         values = []
-        for key, _, _ in COLUMNS:
-            mean, std = row.value(key)
-            values += ["" if mean is None else f"{mean:.6g}", "" if std is None else f"{std:.6g}"]
+        for key, _, _ in cols:
+            s = row.stats(key)
+            values += ["" if s[k] is None else f"{s[k]:.6g}"
+                       for k in ("mean", "std", "ci95_low", "ci95_high")]
         seeds = " ".join("-" if s is None else str(s) for s in row.seeds)
-        writer.writerow([row.label, seeds, row.episodes, *values, row.failures])
+        dataset = (row.runs[0]["dataset"] or {}).get("manifest_sha256", "")
+        writer.writerow([csv_escape(row.label), row.key, seeds, row.episodes, *values,
+                         row.failures, dataset, _seed_ranges(row.runs[0]["eval_seeds"])])
     return buf.getvalue()
 
 
@@ -142,25 +283,34 @@ def _png(fig) -> bytes:
     return buf.getvalue()
 
 
+def _plot_label(label: str) -> str:
+    return label.replace("$", r"\$")   # no mathtext from labels
+
+
 def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    labels = [row.label for row in rows]
-    fig, axes = plt.subplots(1, len(PLOTTED), figsize=(4 * len(PLOTTED), 0.5 * len(rows) + 2))
-    for ax, key in zip(axes, PLOTTED, strict=True):
+    labels = [_plot_label(row.label) for row in rows]
+    plotted = list(dict.fromkeys([*headline(task), "success_rate", "driving_score",
+                                  "optimism_gap"]))[:4]
+    fig, axes = plt.subplots(1, len(plotted), figsize=(4 * len(plotted), 0.5 * len(rows) + 2))
+    for ax, key in zip(axes, plotted, strict=True):
         header = next(h for k, h, _ in COLUMNS if k == key)
-        means = [row.value(key)[0] for row in rows]
-        errs = [row.value(key)[1] or 0.0 for row in rows]
+        stats = [row.stats(key) for row in rows]
+        means = [s["mean"] if s["mean"] is not None else 0.0 for s in stats]
+        lo = [m - s["ci95_low"] if s["ci95_low"] is not None else 0.0
+              for m, s in zip(means, stats, strict=True)]
+        hi = [s["ci95_high"] - m if s["ci95_high"] is not None else 0.0
+              for m, s in zip(means, stats, strict=True)]
         y = np.arange(len(rows))
-        ax.barh(y, [m if m is not None else 0.0 for m in means], xerr=errs, color="#4c72b0",
-                capsize=3)
+        ax.barh(y, means, xerr=[lo, hi], color="#4c72b0", capsize=3)
         ax.set_yticks(y, labels if ax is axes[0] else [""] * len(rows))
         ax.invert_yaxis()
         ax.set_title(header)
-    fig.suptitle(f"{task}: mean ± std across training seeds")
+    fig.suptitle(f"{task}: mean across training seeds, 95 % stratified bootstrap interval")
     fig.tight_layout()
     metrics = _png(fig)
     plt.close(fig)
@@ -177,37 +327,122 @@ def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     return {f"{task}-metrics.png": metrics, f"{task}-returns.png": returns}
 
 
-def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]]) -> str:
+_STYLE = ("body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;margin:1em 0}"
+          "td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}"
+          "td:first-child,th:first-child{text-align:left}th.sortable{cursor:pointer}"
+          "th.sortable:after{content:' \\2195';color:#999}.paper{color:#777;font-size:85%}"
+          ".diag{color:#a60}.prov{font-size:85%;color:#555}img{max-width:100%}")
+_SCRIPT = r"""
+document.querySelectorAll('table.board').forEach(function (table) {
+  table.querySelectorAll('th.sortable').forEach(function (th, i) {
+    th.addEventListener('click', function () {
+      var col = th.cellIndex, body = table.tBodies[0];
+      var asc = th.getAttribute('data-dir') !== 'asc';
+      table.querySelectorAll('th').forEach(function (h) { h.removeAttribute('data-dir'); });
+      th.setAttribute('data-dir', asc ? 'asc' : 'desc');
+      var rows = Array.prototype.slice.call(body.rows);
+      rows.sort(function (a, b) {
+        var x = a.cells[col].getAttribute('data-v'), y = b.cells[col].getAttribute('data-v');
+        var nx = parseFloat(x), ny = parseFloat(y);
+        if (isNaN(nx) || isNaN(ny)) { return asc ? (x < y ? -1 : x > y) : (x > y ? -1 : x < y); }
+        return asc ? nx - ny : ny - nx;
+      });
+      rows.forEach(function (r) { body.appendChild(r); });
+    });
+  });
+});
+// #sort=<task>:<column index>[:asc] opens the page sorted (a shareable view)
+var want = /^#sort=([^:]+):(\d+)(:asc)?$/.exec(decodeURIComponent(location.hash));
+if (want) {
+  var t = document.querySelector("table.board[data-task='" + want[1] + "']");
+  var th = t && t.tHead.rows[0].cells[parseInt(want[2], 10)];
+  if (th && th.classList.contains('sortable')) {
+    if (!want[3]) { th.setAttribute('data-dir', 'asc'); }
+    th.click();
+  }
+}
+"""
+
+
+def _rel(path: Path, out: Path) -> str:
+    return os.path.relpath(path.resolve(), out.resolve()).replace(os.sep, "/")
+
+
+def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]],
+              out: Path) -> str:
+    esc = html.escape
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>splt-bench leaderboard"
-             "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
-             "collapse}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}"
-             "td:first-child{text-align:left}img{max-width:100%}</style></head><body>",
-             "<h1>splt-bench leaderboard</h1>"]
+             f"</title><style>{_STYLE}</style></head><body>", "<h1>splt-bench leaderboard</h1>",
+             f"<p>Scoring version {esc(SCORING_VERSION)}. Click a column header to sort. Values "
+             "are the mean over evaluation episodes (with several training seeds: mean ± std "
+             "across seeds); hover a cell for its 95 % interval. <span class='paper'>paper "
+             "X</span> is the SPLT paper's number for the same method.</p>",
+             "<h2>Metrics</h2><table id='definitions'><tr><th>metric</th><th>definition</th>"
+             "</tr>"]
+    parts += [f"<tr><td>{esc(h)}</td><td style='text-align:left'>{esc(DEFINITIONS[k])}</td></tr>"
+              for k, h, _ in COLUMNS]
+    parts.append("</table>")
     for task, rows in tables.items():
-        parts.append(f"<h2>{html.escape(task)}</h2><table><tr><th>Agent</th><th>Seeds</th>"
-                     "<th>Episodes</th>" + "".join(f"<th>{h}</th>" for _, h, _ in COLUMNS)
-                     + "<th>Failures</th></tr>")
+        info, cols = task_board(task), columns(task)
+        diag = " <span class='diag'>(diagnostic)</span>" if info.get("diagnostic") else ""
+        parts.append(f"<h2 id='{esc(task)}'>{esc(task)}{diag}</h2>")
+        if info.get("note"):
+            parts.append(f"<p>{esc(info['note'])}</p>")
+        parts.append(f"<table class='board' data-task='{esc(task)}'><thead><tr>"
+                     "<th class='sortable'>Agent</th><th class='sortable'>Seeds</th>"
+                     "<th class='sortable'>Episodes</th>"
+                     + "".join(f"<th class='sortable' data-key='{k}'>{esc(h)}</th>"
+                               for k, h, _ in cols)
+                     + "<th class='sortable'>Failures</th><th>Provenance</th></tr></thead>"
+                     "<tbody>")
         for row in rows:
-            cells = "".join(f"<td>{_cell(*row.value(k), d)}</td>" for k, _, d in COLUMNS)
-            parts.append(f"<tr><td>{html.escape(row.label)}</td><td>{len(row.runs)}</td>"
-                         f"<td>{row.episodes}</td>{cells}<td>{row.failures}</td></tr>")
-        parts.append("</table>")
+            cells = []
+            for key, _, dec in cols:
+                s = row.stats(key)
+                value = "" if s["mean"] is None else f"{s['mean']:.6g}"
+                tip = ("" if s["ci95_low"] is None else
+                       f" title='95 % interval [{s['ci95_low']:.{dec}f}, "
+                       f"{s['ci95_high']:.{dec}f}]'")
+                paper = paper_value(task, row.label, key)
+                note = ("" if paper is None else
+                        f"<br><span class='paper'>paper {esc(paper[0])} ({esc(paper[1])})</span>")
+                cells.append(f"<td data-v='{value}'{tip}>{esc(_cell(s['mean'], s['std'], dec))}"
+                             f"{note}</td>")
+            first = row.runs[0]
+            dataset = first["dataset"]
+            prov = [f"row {row.key}"]
+            prov.append("no dataset" if dataset is None else
+                        f"{esc(dataset['id'])} sha {esc(dataset['manifest_sha256'][:12])}")
+            prov.append(f"eval seeds {_seed_ranges(first['eval_seeds'])}")
+            versions = sorted({r["splt_bench_version"] for r in row.runs})
+            prov.append("splt-bench " + esc(", ".join(versions)))
+            links = " ".join(f"<a href='{esc(_rel(p, out))}'>{esc(p.name)}</a>"
+                             for p in row.paths)
+            parts.append(f"<tr><td data-v='{esc(row.label)}'>{esc(row.label)}</td>"
+                         f"<td data-v='{len(row.runs)}'>{len(row.runs)}</td>"
+                         f"<td data-v='{row.episodes}'>{row.episodes}</td>{''.join(cells)}"
+                         f"<td data-v='{row.failures}'>{row.failures}</td>"
+                         f"<td class='prov'>{'; '.join(prov)}<br>{links}</td></tr>")
+        parts.append("</tbody></table>")
         for name, data in images[task].items():
-            parts.append(f"<p><img alt='{html.escape(name)}' src='data:image/png;base64,"
+            parts.append(f"<p><img alt='{esc(name)}' src='data:image/png;base64,"
                          f"{base64.b64encode(data).decode()}'></p>")
-    parts.append("</body></html>\n")
+    parts.append(f"<script>{_SCRIPT}</script></body></html>\n")
     return "\n".join(parts)
 
 
 def publish(paths: list[Path], out: Path) -> dict[str, list[Row]]:
     """Regenerate ``out/tables``, ``out/plots`` and ``out/index.html`` from results files."""
+    from splt_bench.tasks.registry import get_spec
+
     tables = build_rows(collect([Path(p) for p in paths]))
     images = {}
     for task, rows in tables.items():
-        atomic_write_bytes(out / "tables" / f"{task}.md", markdown(task, rows).encode())
-        atomic_write_bytes(out / "tables" / f"{task}.csv", csv_text(rows).encode())
-        images[task] = plots(task, rows)
-        for name, data in images[task].items():
-            atomic_write_bytes(out / "plots" / name, data)
-    atomic_write_bytes(out / "index.html", html_page(tables, images).encode())
+        name = get_spec(task).id          # a registered id: never a path from file contents
+        atomic_write_bytes(out / "tables" / f"{name}.md", markdown(name, rows).encode())
+        atomic_write_bytes(out / "tables" / f"{name}.csv", csv_text(name, rows).encode())
+        images[name] = plots(name, rows)
+        for file, data in images[name].items():
+            atomic_write_bytes(out / "plots" / file, data)
+    atomic_write_bytes(out / "index.html", html_page(tables, images, out).encode())
     return tables

@@ -7,7 +7,11 @@ Forms, tried in this order:
 * a trained checkpoint folder, or the name of a reference checkpoint shipped with the package
   (``splt-toy-reference``), with agent options: ``runs/splt-s0:planner=max``;
 * ``package.module:factory[:key=value...]``: ``factory(**params)`` returns a
-  :class:`~splt_bench.harness.agents.Agent` (called once per episode) or a batched agent.
+  :class:`~splt_bench.agent.Agent` (called once per episode) or a batched agent.
+
+Checkpoint and factory agents are user code and untrusted files: by default they run in a worker
+process (:mod:`splt_bench.harness.isolation`). Built-in agents run in the harness's process.
+Every numeric agent parameter with a known meaning is range-checked here (:data:`PARAM_RANGES`).
 """
 
 from __future__ import annotations
@@ -21,8 +25,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from splt_bench.agent import PerEpisodeAgents
 from splt_bench.errors import AgentSpecError
-from splt_bench.harness.agents import PerEpisodeAgents
 from splt_bench.harness.builtin import BUILTIN_NAMES, builder
 from splt_bench.tasks.spec import TaskSpec
 
@@ -72,6 +76,31 @@ def parse_params(parts: list[str], where: str) -> dict[str, Any]:
     return {key: parse_value(value) for key, value in raw.items()}
 
 
+# name -> (low, high, integer?): inclusive bounds of every numeric agent option splt-bench knows
+PARAM_RANGES: dict[str, tuple[float, float, bool]] = {
+    "horizon": (1, 64, True), "history": (1, 512, True), "beam_width": (1, 4096, True),
+    "n_expand": (1, 64, True), "z_p": (0.0, 20.0, False), "noise": (0.0, 1.0, False),
+    "aggressiveness": (0.0, 1.0, False), "action": (-1e6, 1e6, False),
+}
+
+
+def check_ranges(params: dict[str, Any], where: str) -> None:
+    """One-line AgentSpecError for a known numeric option outside its range (or not finite)."""
+    for key, value in params.items():
+        values = value if isinstance(value, list) else [value]
+        for v in values:
+            if key in PARAM_RANGES and isinstance(v, str) and v.lower().lstrip("+-") in (
+                    "nan", "inf", "infinity"):
+                raise AgentSpecError(f"agent '{where}': {key} = {v} is not a finite number")
+            if key not in PARAM_RANGES or isinstance(v, bool) or not isinstance(v, int | float):
+                continue
+            low, high, integer = PARAM_RANGES[key]
+            if (integer and not isinstance(v, int)) or not low <= v <= high:
+                kind = "an integer" if integer else "a number"
+                raise AgentSpecError(f"agent '{where}': {key} = {v} should be {kind} in "
+                                     f"[{low:g}, {high:g}]")
+
+
 def _check_params(fn: Any, params: dict[str, Any], where: str) -> None:
     signature = inspect.signature(fn)
     if any(p.kind is p.VAR_KEYWORD for p in signature.parameters.values()):
@@ -91,24 +120,44 @@ def _fmt(value: Any) -> str:
     return ",".join(map(str, value)) if isinstance(value, list) else str(value)
 
 
-def load_agent(text: str, spec: TaskSpec, step_timeout: float | None = 30.0) -> LoadedAgent:
+def load_agent(text: str, spec: TaskSpec, step_timeout: float = 30.0, isolate: bool = True,
+               memory_gb: float | None = None, threads: int = 1) -> LoadedAgent:
+    """Resolve ``text``; user agents run in a worker process unless ``isolate`` is False."""
     head, *rest = text.split(":")
+    params = parse_params(rest[1:] if _is_factory(head, rest) else rest, text)
+    check_ranges(params, text)
     if head in BUILTIN_NAMES:
         make = builder(head, spec)
-        params = parse_params(rest, text)
         _check_params(make, params, text)
         try:
             agent = make(spec, **params)
         except (TypeError, ValueError) as e:
             raise AgentSpecError(f"agent '{text}': {e}") from None
         return LoadedAgent(agent, text, "builtin", head, params, _label(head, params))
+    if not (_is_checkpoint(head) or _is_factory(head, rest)):
+        raise AgentSpecError(f"unknown agent '{text}': not a built-in "
+                             f"({', '.join(BUILTIN_NAMES)}), a checkpoint folder nor "
+                             "'package.module:factory'")
+    if isolate:
+        from splt_bench.harness.isolation import IsolatedAgent
+
+        agent = IsolatedAgent(text, spec, step_timeout, memory_gb, threads)
+        m = agent.meta
+        return LoadedAgent(agent, text, m["source"], m["name"], m["params"], m["label"],
+                           m["config"], m["dataset"], m["training_seed"])
+    if _is_checkpoint(head):
+        return _load_checkpoint(text, reference_checkpoint(head) or Path(head), params, spec)
+    return _load_factory(text, head, rest[0], params)
+
+
+def _is_checkpoint(head: str) -> bool:
     folder = reference_checkpoint(head) or Path(head)
-    if folder.is_dir() and (folder / "config.json").exists():
-        return _load_checkpoint(text, folder, parse_params(rest, text), spec)
-    if rest and "=" not in rest[0]:
-        return _load_factory(text, head, rest[0], parse_params(rest[1:], text), step_timeout)
-    raise AgentSpecError(f"unknown agent '{text}': not a built-in ({', '.join(BUILTIN_NAMES)}), "
-                         "a checkpoint folder nor 'package.module:factory'")
+    return folder.is_dir() and (folder / "config.json").exists()
+
+
+def _is_factory(head: str, rest: list[str]) -> bool:
+    return head not in BUILTIN_NAMES and not _is_checkpoint(head) and bool(rest) and (
+        "=" not in rest[0])
 
 
 def reference_checkpoint(name: str) -> Path | None:
@@ -131,8 +180,8 @@ def _load_checkpoint(text: str, folder: Path, params: dict[str, Any],
                        training_seed=meta.get("training_seed"))
 
 
-def _load_factory(text: str, module_name: str, attr: str, params: dict[str, Any],
-                  step_timeout: float | None) -> LoadedAgent:
+def _load_factory(text: str, module_name: str, attr: str, params: dict[str, Any]
+                  ) -> LoadedAgent:
     if os.getcwd() not in sys.path:
         sys.path.insert(0, os.getcwd())   # as `python -m` does, so local modules import
     try:
@@ -156,7 +205,7 @@ def _load_factory(text: str, module_name: str, attr: str, params: dict[str, Any]
         def make() -> Any:
             return made.pop() if made else factory(**params)
 
-        agent = PerEpisodeAgents(make, step_timeout)
+        agent = PerEpisodeAgents(make)
     else:
         raise AgentSpecError(f"agent '{text}': factory returned {type(first).__name__}, which "
                              "has no reset(task, seed) and act(observation)")

@@ -1,17 +1,32 @@
-"""Metrics: pure functions over per-episode records.
+"""Metrics: pure functions from an episode's raw facts to the numbers people compare.
 
-Per episode (``episode_metrics``): return (undiscounted), success, average speed, route completion
-(%), km driven, collisions, infractions by type, and the driving score = route completion x
-infraction penalty with the CARLA Leaderboard 1.0 coefficients (``lb1``):
+Scoring version ``splt-1`` (the only one this splt-bench computes; results files name it and
+``splt-bench rescore`` brings older files to it). Per episode (:func:`derive_episode`):
 
-    vehicle collision 0.60, pedestrian collision 0.50, static collision 0.65,
-    red light 0.70, stop sign 0.80; off-road x (1 - off_road_pct / 100)
+* return: the sum of the task's rewards; an episode that ends in an **agent failure** (exception,
+  bad action, timeout, exit) gets the task's event penalty on top, as if it had crashed;
+* success: no failure, no collision, and the goal reached where the task has one;
+* route completion (%): progress along the route over its length (100 at the goal);
+* driving score: route completion x the CARLA Leaderboard 1.0 infraction penalty
+  (vehicle collision 0.60, pedestrian 0.50, static 0.65, red light 0.70, stop sign 0.80);
+  0 for an agent failure;
+* collisions: the episode's collision events, plus one for an agent failure;
+* speed: km driven over the episode's simulated time; km as driven.
 
-Summaries (``summarize``): mean, std (ddof 1) and a normal-approximation 95 % interval of the mean
-over episodes, except the per-km rates, which are pooled (total count over total km driven, as in
-Leaderboard 2.0; Leaderboard 1.0's sum of per-route rates is a known bug), so they have no std.
-The optimism gap is the mean of (predicted return at the first step - realised return) over the
-episodes where the agent reported a prediction.
+A simulator failure is not the agent's fault: the episode keeps what it earned, is not a
+success, and stays visible under ``failures``.
+
+Per run (:func:`summarize`): mean, std (ddof 1) and a 95 % interval per metric. Intervals are
+Wilson for the success rate and percentile bootstrap (episodes resampled, fixed seed) for the
+bounded metrics (route completion, driving score) and the per-km rates, so they stay inside the
+metric's range; a normal interval for return, speed and the optimism gap. Per-km rates are pooled
+(total count over total km driven, as in Leaderboard 2.0; Leaderboard 1.0's sum of per-route
+rates is a known bug). The optimism gap is the mean of (predicted return at the first step -
+realised return) over the episodes where the agent reported a prediction.
+
+Across training seeds (:func:`across_seeds`): mean +- std (ddof 1) of the runs' values and a
+95 % percentile bootstrap interval stratified by seed (each run's episodes resampled within the
+run, the runs' values averaged), in the manner of rliable.
 """
 
 from __future__ import annotations
@@ -22,16 +37,39 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.rollout import EpisodeRecord
+from splt_bench.rollout import COLLISION, route_completion
 from splt_bench.tasks.spec import TaskSpec
 
-SCORING_VERSION = "lb1"
+SCORING_VERSION = "splt-1"
 LB1_PENALTY = {"collision_vehicle": 0.60, "collision_pedestrian": 0.50, "collision_static": 0.65,
                "red_light": 0.70, "stop_sign": 0.80}
-MIN_KM = 0.001   # Leaderboard 2.0's floor on km driven for per-km rates
-SUMMARY_KEYS = ("return", "success_rate", "speed", "route_completion", "driving_score",
-                "collisions_per_km", "infractions_per_km", "optimism_gap")
-POOLED = ("collisions_per_km", "infractions_per_km")
+MIN_KM = 0.001          # Leaderboard 2.0's floor on km driven for per-km rates
+BOOTSTRAP = 2000        # resamples for bootstrap intervals
+BOOTSTRAP_SEED = 0
+# summary key -> (episode field, how it aggregates, range)
+METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
+    "return": ("return", "mean", None),
+    "success_rate": ("success", "rate", (0.0, 100.0)),
+    "speed": ("speed", "mean", None),
+    "route_completion": ("route_completion", "mean", (0.0, 100.0)),
+    "driving_score": ("driving_score", "mean", (0.0, 100.0)),
+    "collisions_per_km": ("collisions", "pooled", None),
+    "infractions_per_km": ("infraction_count", "pooled", None),
+    "optimism_gap": ("optimism_gap", "mean", None),
+}
+RAW_KEYS = ("seed", "length", "reward_sum", "terminated", "truncated", "km", "progress_m",
+            "route_length_m", "goal_reached", "events", "clipped_actions", "predicted_return",
+            "failure")
+DERIVED_KEYS = ("return", "success", "route_completion", "driving_score", "speed",
+                "collisions", "infractions")
+
+
+def event_penalty(spec: TaskSpec) -> float:
+    """The reward the task takes away for a crash: what an agent failure costs."""
+    for key in ("event_penalty", "crash_penalty"):
+        if key in spec.params:
+            return float(spec.params[key])
+    return 0.0
 
 
 def infraction_penalty(collisions: int, infractions: dict[str, int],
@@ -43,91 +81,145 @@ def infraction_penalty(collisions: int, infractions: dict[str, int],
     return penalty * (1.0 - off_road_pct / 100.0)
 
 
-def route_completion(progress_m: float, route_length_m: float, goal_reached: bool | None) -> float:
-    if goal_reached:
-        return 100.0
-    return float(min(100.0, max(0.0, 100.0 * progress_m / route_length_m)))
+def agent_failed(raw: dict[str, Any]) -> bool:
+    failure = raw["failure"]
+    return failure is not None and failure.get("source", "agent") == "agent"
 
 
-def episode_metrics(record: EpisodeRecord, spec: TaskSpec) -> dict[str, Any]:
-    """The per-episode record of a results file."""
-    route_length = float(record.extras.get("route_length_m", spec.route_length_m))
-    rc = route_completion(record.progress_m, route_length, record.goal_reached)
-    off_road_pct = float(record.extras.get("off_road_pct", 0.0))
-    counted = {k: v for k, v in record.infractions.items() if k != "off_road"}
-    success = (record.failure is None and record.collisions == 0
-               and record.goal_reached in (None, True))
-    duration = record.length * spec.dt
+def derive_episode(raw: dict[str, Any], spec: TaskSpec) -> dict[str, Any]:
+    """An episode's derived metrics (``DERIVED_KEYS``) from its raw facts (``RAW_KEYS``)."""
+    failed = agent_failed(raw)
+    collisions = sum(1 for e in raw["events"] if e["type"] == COLLISION) + int(failed)
+    infractions: dict[str, int] = {}
+    for e in raw["events"]:
+        if e["type"] != COLLISION:
+            infractions[e["type"]] = infractions.get(e["type"], 0) + 1
+    infractions = dict(sorted(infractions.items()))
+    rc = route_completion(raw["progress_m"], raw["route_length_m"], raw["goal_reached"])
+    success = (raw["failure"] is None and collisions == 0
+               and raw["goal_reached"] in (None, True))
+    duration = raw["length"] * spec.dt
+    ds = 0.0 if failed else max(0.0, rc * infraction_penalty(collisions, infractions))
     return {
-        "seed": record.seed,
-        "return": record.ret,
+        "return": raw["reward_sum"] - (event_penalty(spec) if failed else 0.0),
         "success": bool(success),
-        "km": record.distance_m / 1000.0,
         "route_completion": rc,
-        "collisions": record.collisions,
-        "infractions": dict(record.infractions),
-        "driving_score": max(0.0, rc * infraction_penalty(record.collisions, counted,
-                                                          off_road_pct)),
-        "speed": record.distance_m / duration if duration > 0 else 0.0,
-        "length": record.length,
-        "terminated": record.terminated,
-        "truncated": record.truncated,
-        "clipped_actions": record.clipped_actions,
-        "failure": record.failure,
-        "predicted_return": record.predicted_return,
+        "driving_score": ds,
+        "speed": 1000.0 * raw["km"] / duration if duration > 0 else 0.0,
+        "collisions": collisions,
+        "infractions": infractions,
     }
 
 
-def mean_std_ci(values: Sequence[float]) -> dict[str, float | None]:
-    x = np.asarray(values, np.float64)
-    if len(x) == 0:
-        return {"mean": None, "std": None, "ci95_low": None, "ci95_high": None}
-    mean = float(x.mean())
-    if len(x) < 2:
-        return {"mean": mean, "std": None, "ci95_low": None, "ci95_high": None}
-    std = float(x.std(ddof=1))
-    half = 1.96 * std / math.sqrt(len(x))
-    return {"mean": mean, "std": std, "ci95_low": mean - half, "ci95_high": mean + half}
+def episode_record(raw: dict[str, Any], spec: TaskSpec) -> dict[str, Any]:
+    """The per-episode record of a results file: raw facts and derived metrics."""
+    return {**{k: raw[k] for k in RAW_KEYS}, **derive_episode(raw, spec)}
 
 
-def pooled_rate(counts: Sequence[float], km: Sequence[float]) -> float:
-    """Total count over total km driven (km floored at 1 m)."""
-    return float(sum(counts)) / max(float(sum(km)), MIN_KM)
+def _field(episodes: Sequence[dict[str, Any]], name: str) -> np.ndarray:
+    if name == "success":
+        return np.array([100.0 * e["success"] for e in episodes])
+    if name == "infraction_count":
+        return np.array([float(sum(e["infractions"].values())) for e in episodes])
+    if name == "optimism_gap":
+        return np.array([e["predicted_return"] - e["return"] for e in episodes
+                         if e["predicted_return"] is not None], np.float64)
+    return np.array([float(e[name]) for e in episodes], np.float64)
+
+
+def _stat(values: np.ndarray, km: np.ndarray, how: str) -> float | None:
+    if len(values) == 0:
+        return None
+    if how == "pooled":
+        return float(values.sum()) / max(float(km.sum()), MIN_KM)
+    return float(values.mean())
+
+
+def wilson(successes: float, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score interval of a proportion, in percent."""
+    if n == 0:
+        return 0.0, 100.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return 100.0 * max(0.0, centre - half), 100.0 * min(1.0, centre + half)
+
+
+def _bootstrap(runs: Sequence[tuple[np.ndarray, np.ndarray]], how: str) -> tuple[float, float]:
+    """95 % percentile interval of the mean over runs of each run's statistic, resampling
+    each run's episodes within the run (one run: the plain bootstrap)."""
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    total = np.zeros(BOOTSTRAP)
+    for values, km in runs:
+        idx = rng.integers(0, len(values), size=(BOOTSTRAP, len(values)))
+        if how == "pooled":
+            total += values[idx].sum(1) / np.maximum(km[idx].sum(1), MIN_KM)
+        else:
+            total += values[idx].mean(1)
+    total /= len(runs)
+    low, high = np.percentile(total, [2.5, 97.5])
+    return float(low), float(high)
+
+
+def metric_summary(key: str, episodes: Sequence[dict[str, Any]]) -> dict[str, float | None]:
+    """mean, std, ci95_low, ci95_high of one summary metric over one run's episodes."""
+    name, how, _ = METRICS[key]
+    values, km = _field(episodes, name), _field(episodes, "km")
+    mean = _stat(values, km, how)
+    out: dict[str, float | None] = {"mean": mean, "std": None, "ci95_low": None,
+                                    "ci95_high": None}
+    if mean is None:
+        return out
+    if how != "pooled" and len(values) > 1:
+        out["std"] = float(values.std(ddof=1))
+    if how == "rate":
+        out["ci95_low"], out["ci95_high"] = wilson(float(values.sum()) / 100.0, len(values))
+    elif how == "pooled" or (METRICS[key][2] is not None and len(values) > 1):
+        out["ci95_low"], out["ci95_high"] = _bootstrap([(values, km)], how)
+    elif len(values) > 1:
+        half = 1.96 * out["std"] / math.sqrt(len(values))
+        out["ci95_low"], out["ci95_high"] = mean - half, mean + half
+    return out
 
 
 def summarize(episodes: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """Summary metrics of per-episode records (as made by :func:`episode_metrics`)."""
-    def col(key: str) -> list[float]:
-        return [float(e[key]) for e in episodes]
-
-    km = col("km")
-    summary: dict[str, Any] = {
-        "return": mean_std_ci(col("return")),
-        "success_rate": mean_std_ci([100.0 * e["success"] for e in episodes]),
-        "speed": mean_std_ci(col("speed")),
-        "route_completion": mean_std_ci(col("route_completion")),
-        "driving_score": mean_std_ci(col("driving_score")),
-        "collisions_per_km": _pooled(pooled_rate(col("collisions"), km)),
-        "infractions_per_km": _pooled(pooled_rate(
-            [sum(e["infractions"].values()) for e in episodes], km)),
-        "optimism_gap": mean_std_ci([e["predicted_return"] - e["return"] for e in episodes
-                                     if e["predicted_return"] is not None]),
-    }
+    """Summary metrics of per-episode records (as made by :func:`episode_record`)."""
+    summary: dict[str, Any] = {key: metric_summary(key, episodes) for key in METRICS}
+    km = _field(episodes, "km")
     kinds = sorted({k for e in episodes for k in e["infractions"]})
     summary["infractions_per_km_by_type"] = {
-        k: pooled_rate([e["infractions"].get(k, 0) for e in episodes], km) for k in kinds}
-    summary["length"] = mean_std_ci(col("length"))
-    summary["km_total"] = float(sum(km))
+        k: _stat(np.array([float(e["infractions"].get(k, 0)) for e in episodes]), km, "pooled")
+        for k in kinds}
+    lengths = _field(episodes, "length")
+    summary["length"] = {"mean": float(lengths.mean()),
+                         "std": float(lengths.std(ddof=1)) if len(lengths) > 1 else None}
+    summary["km_total"] = float(km.sum())
     summary["episodes"] = len(episodes)
-    failures: dict[str, int] = {}
+    reasons: dict[str, int] = {}
+    by_source: dict[str, int] = {}
     for e in episodes:
         if e["failure"] is not None:
-            reason = e["failure"].split(" at step ")[0]
-            failures[reason] = failures.get(reason, 0) + 1
-    summary["failures"] = {"count": sum(failures.values()), "reasons": failures}
+            reason = e["failure"]["reason"]
+            reasons[reason] = reasons.get(reason, 0) + 1
+            source = e["failure"].get("source", "agent")
+            by_source[source] = by_source.get(source, 0) + 1
+    summary["failures"] = {"count": sum(reasons.values()), "by_source": dict(sorted(
+        by_source.items())), "reasons": dict(sorted(reasons.items()))}
     summary["clipped_actions"] = int(sum(e["clipped_actions"] for e in episodes))
     return summary
 
 
-def _pooled(value: float) -> dict[str, float | None]:
-    return {"mean": value, "std": None, "ci95_low": None, "ci95_high": None}
+def across_seeds(key: str, runs: Sequence[Sequence[dict[str, Any]]]
+                 ) -> dict[str, float | None]:
+    """One metric over several runs (training seeds): mean, std of the runs' values, and the
+    95 % bootstrap interval stratified by run."""
+    name, how, _ = METRICS[key]
+    data = [(_field(eps, name), _field(eps, "km")) for eps in runs]
+    data = [(v, k) for v, k in data if len(v)]
+    values = [_stat(v, k, how) for v, k in data]
+    if not values:
+        return {"mean": None, "std": None, "ci95_low": None, "ci95_high": None}
+    low, high = _bootstrap(data, how)
+    return {"mean": float(np.mean(values)),
+            "std": float(np.std(values, ddof=1)) if len(values) > 1 else None,
+            "ci95_low": low, "ci95_high": high}

@@ -1,18 +1,25 @@
-"""Results files: one JSON per scored run, validated against ``results.schema.json``."""
+"""Results files: one JSON per scored run, validated against ``results.schema.json``.
+
+Results files are untrusted input. Loading one checks, beyond the schema: no NaN or Infinity
+anywhere, a task id the registry knows with the spec hash it has, evaluation seeds inside the
+task's range that match the episodes one for one, and derived fields that agree with what the
+current scoring version computes from the episodes' raw facts (:func:`check_consistent`).
+"""
 
 from __future__ import annotations
 
 import json
+import math
 from functools import cache
 from pathlib import Path
 from typing import Any
 
 import jsonschema
 
-from splt_bench.errors import ResultsError, SpltBenchError
-from splt_bench.io import read_json
+from splt_bench.errors import ResultsError
 
-SCHEMA_VERSION = "1.0"
+SCHEMA_VERSION = "2.0"
+TOLERANCE = 1e-9
 
 
 @cache
@@ -25,13 +32,115 @@ def validate(results: dict[str, Any], where: str) -> None:
     error = next(iter(sorted(validator.iter_errors(results), key=lambda e: list(e.path))), None)
     if error is not None:
         field = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-        raise ResultsError(f"{where}: invalid results file: field '{field}': {error.message}")
+        raise ResultsError(f"{where}: invalid results file: field '{field}': "
+                           f"{error.message[:200]}")
+
+
+def non_finite(obj: Any, path: str = "") -> str | None:
+    """The dotted path of the first NaN or Infinity in ``obj``, or None."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return path or "(top level)"
+    if isinstance(obj, dict):
+        items = obj.items()
+    elif isinstance(obj, list):
+        items = enumerate(obj)
+    else:
+        return None
+    for key, value in items:
+        found = non_finite(value, f"{path}.{key}" if path else str(key))
+        if found:
+            return found
+    return None
+
+
+def read_results(path: Path) -> dict[str, Any]:
+    """A results file's JSON, refusing NaN and Infinity with the field named."""
+    try:
+        text = Path(path).read_text()
+    except FileNotFoundError:
+        raise ResultsError(f"{path}: results file not found") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ResultsError(f"{path}: unreadable results file ({type(e).__name__})") from None
+    try:
+        results = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise ResultsError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    except RecursionError:
+        raise ResultsError(f"{path}: JSON nested too deeply") from None
+    bad = non_finite(results)
+    if bad:
+        raise ResultsError(f"{path}: field '{bad}' is NaN or Infinity; results hold finite "
+                           "numbers only")
+    if not isinstance(results, dict):
+        raise ResultsError(f"{path}: a results file is a JSON object")
+    return results
 
 
 def load_results(path: Path) -> dict[str, Any]:
-    try:
-        results = read_json(path, "results file")
-    except SpltBenchError as e:
-        raise ResultsError(str(e)) from None
+    """A validated, consistent results file of the current schema and scoring version."""
+    from splt_bench.harness.metrics import SCORING_VERSION
+
+    results = read_results(path)
+    found = results.get("schema_version")
+    if found != SCHEMA_VERSION or results.get("scoring_version") != SCORING_VERSION:
+        raise ResultsError(f"{path}: schema {found!r}, scoring version "
+                           f"{results.get('scoring_version')!r}; this splt-bench reads "
+                           f"{SCHEMA_VERSION} / {SCORING_VERSION}: run `splt-bench rescore "
+                           f"{path}`")
     validate(results, str(path))
+    check_consistent(results, str(path))
     return results
+
+
+def task_of(results: dict[str, Any], where: str):
+    """The registry's spec for a results file's task; refused if unknown or of another hash."""
+    from splt_bench.tasks.registry import get_spec, list_tasks
+
+    task_id = results["task"]["id"]
+    if task_id not in {s.id for s in list_tasks()}:
+        raise ResultsError(f"{where}: field 'task.id' = {task_id[:80]!r} is not a registered "
+                           "task")
+    spec = get_spec(task_id)
+    if results["task"]["sha256"] != spec.sha256:
+        raise ResultsError(f"{where}: field 'task.sha256' does not match the registered spec "
+                           f"of {spec.id} (scored on another spec)")
+    return spec
+
+
+def _differs(a: Any, b: Any) -> bool:
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() != b.keys() or any(_differs(a[k], b[k]) for k in a)
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is not b
+    if isinstance(a, int | float) and isinstance(b, int | float):
+        return abs(a - b) > TOLERANCE * max(1.0, abs(a), abs(b))
+    return a != b
+
+
+def check_consistent(results: dict[str, Any], where: str) -> None:
+    """Refuse a file whose seeds, derived episode fields or summary disagree with its raw facts."""
+    from splt_bench.harness.metrics import DERIVED_KEYS, derive_episode, summarize
+
+    spec = task_of(results, where)
+    split = results.get("seed_split", "eval")
+    if split not in spec.seeds:
+        raise ResultsError(f"{where}: field 'seed_split' = {split!r} is not a seed range of "
+                           f"{spec.id}")
+    seeds = results["eval_seeds"]
+    if [e["seed"] for e in results["episodes"]] != seeds:
+        raise ResultsError(f"{where}: the episodes' seeds do not match field 'eval_seeds'")
+    if len(set(seeds)) != len(seeds) or not all(s in spec.seeds[split] for s in seeds):
+        raise ResultsError(f"{where}: field 'eval_seeds' repeats seeds or leaves the task's "
+                           f"{split} seeds {spec.seeds[split]}")
+    for k, episode in enumerate(results["episodes"]):
+        derived = derive_episode(episode, spec)
+        for key in DERIVED_KEYS:
+            if _differs(episode[key], derived[key]):
+                raise ResultsError(f"{where}: field 'episodes.{k}.{key}' = {episode[key]!r} "
+                                   f"disagrees with its raw facts ({derived[key]!r})")
+    summary = summarize(results["episodes"])
+    for key, value in summary.items():
+        if _differs(results["summary"].get(key), value):
+            raise ResultsError(f"{where}: field 'summary.{key}' disagrees with the episodes; "
+                               "the leaderboard recomputes summaries and refuses edited ones")
+

@@ -1,7 +1,12 @@
-"""``splt-bench score``: run an agent on a task's evaluation seeds and write a results file."""
+"""``splt-bench score``: run an agent on a task's evaluation seeds and write a results file.
+
+A run that is interrupted (Ctrl-C) or stopped by a fatal error still writes the episodes that
+finished, with ``complete: false``, and then re-raises, so the command exits non-zero.
+"""
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 from typing import Any
@@ -10,16 +15,28 @@ from tqdm import tqdm
 
 from splt_bench import __version__
 from splt_bench.data.generate import library_versions
-from splt_bench.errors import SpltBenchError
+from splt_bench.errors import OptionsError, SpltBenchError
 from splt_bench.harness.loader import LoadedAgent, load_agent
-from splt_bench.harness.metrics import SCORING_VERSION, episode_metrics, summarize
+from splt_bench.harness.metrics import SCORING_VERSION, episode_record, summarize
 from splt_bench.harness.results import SCHEMA_VERSION, validate
 from splt_bench.io import atomic_write_json
-from splt_bench.rollout import run_episodes
+from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec
 
 DEFAULT_EPISODES = 100
+MAX_STEP_TIMEOUT_S = 3600.0
+MAX_BATCH = 4096
+
+
+def check_run_options(step_timeout: float, batch_size: int) -> None:
+    """One-line OptionsError for an out-of-range --step-timeout or --batch-size."""
+    if not (isinstance(step_timeout, int | float) and math.isfinite(step_timeout)
+            and 0 < step_timeout <= MAX_STEP_TIMEOUT_S):
+        raise OptionsError(f"--step-timeout = {step_timeout} should be a number of seconds in "
+                           f"(0, {MAX_STEP_TIMEOUT_S:g}]")
+    if not 1 <= batch_size <= MAX_BATCH:
+        raise OptionsError(f"--batch-size = {batch_size} should be in [1, {MAX_BATCH}]")
 
 
 def eval_seeds(spec: TaskSpec, episodes: int | None = None, seed_slice: str | None = None,
@@ -48,38 +65,92 @@ def eval_seeds(spec: TaskSpec, episodes: int | None = None, seed_slice: str | No
     return list(range(rng.start, rng.start + n))
 
 
-def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
-          seed_slice: str | None = None, out: Path | None = None, batch_size: int = 256,
-          step_timeout: float | None = 30.0, progress: bool = True,
-          split: str = "eval") -> dict[str, Any]:
-    """Score an agent; returns the results dict (also written to ``out`` when given)."""
-    spec = get_spec(task_id)
-    seeds = eval_seeds(spec, episodes, seed_slice, split)
-    loaded = agent if isinstance(agent, LoadedAgent) else load_agent(agent, spec, step_timeout)
-    started = time.perf_counter()
-    with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
-              disable=not progress, dynamic_ncols=True) as bar:
-        records = run_episodes(spec, loaded.agent, seeds, [eval_options(spec, s) for s in seeds],
-                               batch_size=batch_size, on_done=bar.update)
-    wall = time.perf_counter() - started
-    episodes_out = [episode_metrics(r, spec) for r in records]
+def provenance(label: str | None, dataset: Path | None, training_seed: int | None
+               ) -> dict[str, Any]:
+    """Overrides from ``--label/--dataset/--training-seed`` for a third-party agent's results."""
+    out: dict[str, Any] = {}
+    if label is not None:
+        if not label.strip() or len(label) > 100 or any(c in label for c in "\n\r\t"):
+            raise OptionsError(f"--label = {label!r} should be 1-100 characters on one line")
+        out["label"] = label
+    if dataset is not None:
+        from splt_bench.data import load
+
+        ds = load(dataset)
+        out["dataset"] = {"id": ds.dataset_id, "manifest_sha256": ds.sha256}
+    if training_seed is not None:
+        if not 0 <= training_seed < 2**31:
+            raise OptionsError(f"--training-seed = {training_seed} should be in [0, 2**31)")
+        out["training_seed"] = training_seed
+    return out
+
+
+def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: str,
+                 records: list[EpisodeRecord], complete: bool, wall: float,
+                 overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+    overrides = overrides or {}
+    episodes = [episode_record(r.raw(), spec) for r in records]
     results = {
         "schema_version": SCHEMA_VERSION,
         "splt_bench_version": __version__,
         "task": {"id": spec.id, "version": spec.version, "sha256": spec.sha256},
+        "task_options": {},
         "agent": {"spec": loaded.spec, "source": loaded.source, "name": loaded.name,
-                  "params": loaded.params, "label": loaded.label, "config": loaded.config},
-        "dataset": loaded.dataset,
-        "training_seed": loaded.training_seed,
+                  "params": loaded.params, "label": overrides.get("label", loaded.label),
+                  "label_source": "user" if "label" in overrides else "splt-bench",
+                  "config": loaded.config},
+        "dataset": overrides.get("dataset", loaded.dataset),
+        "training_seed": overrides.get("training_seed", loaded.training_seed),
         "eval_seeds": seeds,
         "seed_split": split,
+        "complete": complete,
         "scoring_version": SCORING_VERSION,
         "libraries": library_versions(),
         "wall_time_s": round(wall, 3),
-        "episodes": episodes_out,
-        "summary": summarize(episodes_out),
+        "episodes": episodes,
+        "summary": summarize(episodes) if episodes else None,
     }
-    validate(results, f"results of {loaded.spec}")
-    if out is not None:
-        atomic_write_json(Path(out), results)
     return results
+
+
+def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
+          seed_slice: str | None = None, out: Path | None = None, batch_size: int = 256,
+          step_timeout: float = 30.0, progress: bool = True, split: str = "eval",
+          isolate: bool = True, overrides: dict[str, Any] | None = None,
+          memory_gb: float | None = None) -> dict[str, Any]:
+    """Score an agent; returns the results dict (also written to ``out`` when given)."""
+    check_run_options(step_timeout, batch_size)
+    spec = get_spec(task_id)
+    seeds = eval_seeds(spec, episodes, seed_slice, split)
+    loaded = agent if isinstance(agent, LoadedAgent) else load_agent(
+        agent, spec, step_timeout, isolate, memory_gb)
+    started = time.perf_counter()
+    finished: dict[int, EpisodeRecord] = {}
+
+    def write(records: list[EpisodeRecord], complete: bool) -> dict[str, Any]:
+        results = results_dict(spec, loaded, seeds if complete else [r.seed for r in records],
+                               split, records, complete, time.perf_counter() - started,
+                               overrides)
+        if records:
+            validate(results, f"results of {loaded.spec}")
+            if out is not None:
+                atomic_write_json(Path(out), results)
+        return results
+
+    try:
+        with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
+                  disable=not progress, dynamic_ncols=True) as bar:
+            records = run_episodes(spec, loaded.agent, seeds,
+                                   [eval_options(spec, s) for s in seeds],
+                                   batch_size=batch_size, on_done=bar.update,
+                                   on_record=finished.__setitem__)
+    except BaseException:
+        partial = [finished[k] for k in sorted(finished)]
+        if partial and out is not None:
+            write(partial, complete=False)
+        raise
+    finally:
+        close = getattr(loaded.agent, "close", None)
+        if callable(close):
+            close()
+    return write(records, complete=True)

@@ -19,12 +19,17 @@ from pathlib import Path
 from typing import Any
 
 import torch
+from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
 from splt_bench.errors import SpltBenchError
 from splt_bench.io import atomic_write, atomic_write_json, read_json
 
 TRAINING_STATES = "checkpoints"
+# bounds on a checkpoint's config, checked before anything is allocated (configs are untrusted)
+MAX_INT_FIELD = 65536          # any integer model setting (dims, layers, window, bins, ...)
+MAX_PARAMETERS = 500_000_000   # 2 GB of float32
+MAX_CANDIDATES = 4096          # SPLT's c^(n_w + n_pi) latent pairs decoded per decision
 FILES = ("model.safetensors", "config.json", "train_meta.json")
 
 
@@ -56,7 +61,11 @@ def save(out: Path, model: torch.nn.Module, kind: str, extra: dict[str, Any],
     atomic_write_json(out / "train_meta.json", meta)
 
 
-def build(kind: str, model_cfg: dict[str, Any], where: str) -> torch.nn.Module:
+def build(kind: str, model_cfg: dict[str, Any], where: str,
+          expected_shapes: dict[str, tuple[int, ...]] | None = None,
+          weights_file: str = "") -> torch.nn.Module:
+    """The model of a config, after its bounds and (if given) the weight file's tensor shapes
+    have been checked on the meta device, so a hostile config allocates nothing."""
     kinds = model_kinds()
     if kind not in kinds:
         raise CheckpointError(f"{where}: field 'kind' = {kind!r} is not one of "
@@ -66,10 +75,41 @@ def build(kind: str, model_cfg: dict[str, Any], where: str) -> torch.nn.Module:
     unknown = sorted(set(model_cfg) - names)
     if unknown:
         raise CheckpointError(f"{where}: unknown model config field '{unknown[0]}' for {kind}")
+    for name, value in model_cfg.items():
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            continue
+        if isinstance(value, float) and not abs(value) < 1e12:
+            raise CheckpointError(f"{where}: model config field '{name}' = {value} is not a "
+                                  "finite number")
+        if isinstance(value, int) and not 0 <= value <= MAX_INT_FIELD:
+            raise CheckpointError(f"{where}: model config field '{name}' = {value} should be "
+                                  f"in [0, {MAX_INT_FIELD}]")
+    if kind == "splt":
+        c, n = model_cfg.get("c", 2), model_cfg.get("n_w", 2) + model_cfg.get("n_pi", 3)
+        if c ** n > MAX_CANDIDATES:
+            raise CheckpointError(f"{where}: c^(n_w + n_pi) = {c}^{n} latent pairs, more than "
+                                  f"{MAX_CANDIDATES}")
     try:
-        return model_cls(cfg_cls(**model_cfg))
-    except (TypeError, ValueError, AssertionError) as e:
+        cfg = cfg_cls(**model_cfg)
+        with torch.device("meta"):              # shapes and sizes without allocating
+            shapes = {k: tuple(v.shape) for k, v in model_cls(cfg).state_dict().items()}
+    except (TypeError, ValueError, AssertionError, RuntimeError) as e:
         raise CheckpointError(f"{where}: bad model config ({e})") from None
+    count = sum(int(torch.Size(s).numel()) for s in shapes.values())
+    if count > MAX_PARAMETERS:
+        raise CheckpointError(f"{where}: the config gives {count:,} parameters, more than "
+                              f"{MAX_PARAMETERS:,}")
+    if expected_shapes is not None:
+        for key, shape in shapes.items():
+            if key not in expected_shapes:
+                raise CheckpointError(f"{weights_file}: tensor '{key}' is missing")
+            if expected_shapes[key] != shape:
+                raise CheckpointError(f"{weights_file}: tensor '{key}' has shape "
+                                      f"{expected_shapes[key]}, the config gives {shape}")
+        extra = sorted(set(expected_shapes) - set(shapes))
+        if extra:
+            raise CheckpointError(f"{weights_file}: unexpected tensor '{extra[0]}'")
+    return model_cls(cfg)
 
 
 def load(path: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any]]:
@@ -79,24 +119,20 @@ def load(path: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any]]:
         if not (path / name).is_file():
             raise CheckpointError(f"{path / name}: missing from the checkpoint folder")
     config = read_json(path / "config.json", "checkpoint config")
-    if not isinstance(config.get("model"), dict):
+    if not isinstance(config, dict) or not isinstance(config.get("model"), dict):
         raise CheckpointError(f"{path / 'config.json'}: field 'model' is missing")
-    model = build(config.get("kind"), config["model"], str(path / "config.json"))
+    weights_file = str(path / "model.safetensors")
     try:
-        weights = load_file(str(path / "model.safetensors"))
+        with safe_open(weights_file, "pt") as f:       # the header only: no tensor is read
+            shapes = {k: tuple(f.get_slice(k).get_shape()) for k in f.keys()}  # noqa: SIM118
     except Exception as e:
-        raise CheckpointError(f"{path / 'model.safetensors'}: unreadable ({e})") from None
-    expected = model.state_dict()
-    for key, tensor in expected.items():
-        if key not in weights:
-            raise CheckpointError(f"{path / 'model.safetensors'}: tensor '{key}' is missing")
-        if weights[key].shape != tensor.shape:
-            raise CheckpointError(f"{path / 'model.safetensors'}: tensor '{key}' has shape "
-                                  f"{tuple(weights[key].shape)}, the config gives "
-                                  f"{tuple(tensor.shape)}")
-    extra = sorted(set(weights) - set(expected))
-    if extra:
-        raise CheckpointError(f"{path / 'model.safetensors'}: unexpected tensor '{extra[0]}'")
+        raise CheckpointError(f"{weights_file}: unreadable ({str(e)[:200]})") from None
+    model = build(config.get("kind"), config["model"], str(path / "config.json"), shapes,
+                  weights_file)
+    try:
+        weights = load_file(weights_file)
+    except Exception as e:
+        raise CheckpointError(f"{weights_file}: unreadable ({str(e)[:200]})") from None
     model.load_state_dict(weights)
     model.eval()
     return model, config, read_json(path / "train_meta.json", "checkpoint metadata")

@@ -22,7 +22,7 @@ import torch
 from tqdm import tqdm
 
 from splt_bench.io import read_json
-from splt_bench.models import checkpoint
+from splt_bench.models import RUNTIME_ONLY, checkpoint
 from splt_bench.models.gpt import param_groups
 
 
@@ -55,9 +55,6 @@ class TrainConfig:
             floor = self.min_lr_frac * self.lr
             return floor + (self.lr - floor) * 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
         raise ValueError(f"schedule = {self.schedule!r} should be 'constant' or 'cosine'")
-
-
-RUNTIME_ONLY = ("checkpoint_every", "threads")    # settings that do not change the weights
 
 
 def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.harness.agents import BatchAction
+from splt_bench.agent import BatchAction
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
 V0, HEADWAY, A_MAX, B_COMF, DELTA, S0 = 10.0, 1.5, 1.0, 1.0, 4.0, 2.0

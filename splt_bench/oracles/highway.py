@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.harness.agents import BatchAction
+from splt_bench.agent import BatchAction
 from splt_bench.oracles.presets import PresetAutopilot, mix_dataset_policy
 from splt_bench.tasks.highway.observation import SECTORS
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import numpy as np
 import torch
 
-from splt_bench.harness.agents import BatchAction
+from splt_bench.agent import BatchAction
 from splt_bench.models.latents import enumerate_latents, pair_indices
 from splt_bench.models.sequence import StepDecoder
 from splt_bench.models.splt import SPLT

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from splt_bench.harness.agents import BatchAction
+from splt_bench.agent import BatchAction
 from splt_bench.models.gpt import KVCache, PrefixKVCache
 from splt_bench.models.tt import TT
 from splt_bench.tasks.spec import TaskSpec

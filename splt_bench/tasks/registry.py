@@ -26,6 +26,8 @@ class Backend:
     vec: str            # VecTask class taking (spec, num_envs)
     eval_options: str   # function (spec, seed) -> reset options of an evaluation seed
     oracle: str         # oracle module (see splt_bench.oracles)
+    has_goal: bool = True            # episodes can end at a goal (route completion 100)
+    route_length: str | None = None  # function (spec, seed) -> evaluation route length, m
 
 
 BACKENDS: dict[str, Backend] = {
@@ -34,6 +36,7 @@ BACKENDS: dict[str, Backend] = {
         vec="splt_bench.tasks.nocrash.vec:NoCrashVec",
         eval_options="splt_bench.tasks.nocrash.vec:eval_options",
         oracle="splt_bench.oracles.nocrash",
+        route_length="splt_bench.tasks.nocrash.vec:eval_route_length",
     ),
     "highway": Backend(
         env="splt_bench.tasks.highway.vec:HighwayLeaderboardEnv",
@@ -46,6 +49,7 @@ BACKENDS: dict[str, Backend] = {
         vec="splt_bench.tasks.brake_or_go:BrakeOrGoVec",
         eval_options="splt_bench.tasks.brake_or_go:eval_options",
         oracle="splt_bench.oracles.brake_or_go",
+        has_goal=False,
     ),
 }
 
@@ -111,6 +115,12 @@ def action_space(task_id: str) -> gym.spaces.Box:
 
 def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any] | None:
     return resolve(backend(spec).eval_options)(spec, seed)
+
+
+def eval_route_length(spec: TaskSpec, seed: int) -> float:
+    """The route length of evaluation seed ``seed`` (the spec's, where routes do not differ)."""
+    fn = backend(spec).route_length
+    return float(resolve(fn)(spec, seed)) if fn else spec.route_length_m
 
 
 def register_gymnasium_envs() -> None:

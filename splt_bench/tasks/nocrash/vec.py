@@ -64,6 +64,13 @@ def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any]:
     return {"route": route_of(spec, seed, None)}
 
 
+def eval_route_length(spec: TaskSpec, seed: int) -> float:
+    """The length of the route that evaluation seed ``seed`` drives (no simulator needed)."""
+    from splt_bench.tasks.nocrash.town import load_town
+
+    return load_town(spec.params["town"]).routes[route_of(spec, seed, None)].length_m
+
+
 def serve(inbox: Connection, outbox: Connection) -> None:
     """Worker loop: one simulation, rebuilt when the task changes."""
     from splt_bench.tasks.nocrash.sim import NoCrashSim

@@ -1,15 +1,14 @@
-"""The agent contract and the adapter that checks every action.
+"""The agent contract: what the runner calls, and the adapter for one-episode-at-a-time agents.
 
 A user's agent implements :class:`Agent` (one episode at a time). Agents that act on many
 episodes at once (the oracles, trained planners) implement :class:`BatchAgent`. The harness wraps
-single agents in :class:`PerEpisodeAgents`, which turns an exception, a bad action or a step over
-the time limit into a recorded failure of that episode, and lets the others go on.
+single agents in :class:`PerEpisodeAgents`, which turns an exception or a bad action into a
+recorded failure of that episode and lets the others go on. Time limits and crashes of user code
+are the harness's worker process's job (:mod:`splt_bench.harness.isolation`).
 """
 
 from __future__ import annotations
 
-import queue
-import threading
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
@@ -38,6 +37,7 @@ class BatchAction:
     actions: np.ndarray                               # (N, action_dim)
     predicted_return: np.ndarray | None = None        # (N,), NaN where unknown
     failures: dict[int, str] = field(default_factory=dict)   # slot -> reason
+    lost: set[int] = field(default_factory=set)       # slots to run again from reset
 
 
 class BatchAgent(Protocol):
@@ -51,58 +51,15 @@ class BatchAgent(Protocol):
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction: ...
 
 
-class StepTimeout(Exception):
-    pass
-
-
 class BadAction(ValueError):
     pass
 
 
-class _TimedCaller:
-    """Runs calls on a daemon thread and gives up waiting after ``timeout`` seconds.
-
-    A call that hangs keeps its (daemon) thread; the next call gets a fresh one.
-    """
-
-    def __init__(self, timeout: float | None) -> None:
-        self.timeout = timeout
-        self._jobs: queue.Queue | None = None
-
-    def _start(self) -> None:
-        jobs: queue.Queue = queue.Queue()
-
-        def work() -> None:
-            while True:
-                fn, args, out = jobs.get()
-                try:
-                    out.put((True, fn(*args)))
-                except BaseException as e:
-                    out.put((False, e))
-
-        threading.Thread(target=work, daemon=True).start()
-        self._jobs = jobs
-
-    def __call__(self, fn: Callable, *args: Any) -> Any:
-        if self.timeout is None:
-            return fn(*args)
-        if self._jobs is None:
-            self._start()
-        out: queue.Queue = queue.Queue(maxsize=1)
-        self._jobs.put((fn, args, out))
-        try:
-            ok, value = out.get(timeout=self.timeout)
-        except queue.Empty:
-            self._jobs = None   # abandon the stuck thread
-            raise StepTimeout(f"step took longer than {self.timeout:g} s") from None
-        if not ok:
-            raise value
-        return value
-
-
 def describe_exception(e: BaseException) -> str:
+    if isinstance(e, SystemExit):
+        return f"SystemExit (sys.exit({e.code!r}))"
     text = str(e).splitlines()[0] if str(e) else ""
-    return f"{type(e).__name__}: {text}" if text else type(e).__name__
+    return f"{type(e).__name__}: {text[:200]}" if text else type(e).__name__
 
 
 def coerce_action(raw: Any, action_dim: int) -> np.ndarray:
@@ -123,13 +80,31 @@ def coerce_action(raw: Any, action_dim: int) -> np.ndarray:
     return action
 
 
+def split_output(out: Any) -> tuple[Any, float]:
+    """``act``'s return value as (raw action, predicted return or NaN)."""
+    raw, info = (out if isinstance(out, tuple) and len(out) == 2
+                 and isinstance(out[1], Mapping) else (out, {}))
+    predicted = info.get("predicted_return")
+    if predicted is None:
+        return raw, float("nan")
+    try:
+        return raw, float(predicted)
+    except (TypeError, ValueError, OverflowError):
+        raise BadAction(f"predicted_return {type(predicted).__name__} is not a number") from None
+
+
 class PerEpisodeAgents:
-    """A :class:`BatchAgent` made of one single :class:`Agent` per episode slot."""
+    """A :class:`BatchAgent` made of one single :class:`Agent` per episode slot.
+
+    ``before(slot)`` is called before each call into slot's agent (the isolation worker uses it
+    to tell the harness which episode a hang or a crash belongs to).
+    """
 
     batched = True
 
-    def __init__(self, factory: Callable[[], Agent], step_timeout: float | None = 30.0) -> None:
-        self.factory, self.call = factory, _TimedCaller(step_timeout)
+    def __init__(self, factory: Callable[[], Agent],
+                 before: Callable[[int], None] = lambda slot: None) -> None:
+        self.factory, self.before = factory, before
         self.agents: list[Agent | None] = []
         self.action_dim = 0
 
@@ -137,11 +112,12 @@ class PerEpisodeAgents:
         self.action_dim = task.action_dim
         self.agents, failures = [], {}
         for slot, seed in enumerate(seeds):
+            self.before(slot)
             try:
-                agent = self.call(self.factory)
-                self.call(agent.reset, task, int(seed))
-            except Exception as e:
-                agent, failures[slot] = None, f"agent reset failed: {describe_exception(e)}"
+                agent = self.factory()
+                agent.reset(task, int(seed))
+            except (Exception, SystemExit) as e:
+                agent, failures[slot] = None, describe_exception(e)
             self.agents.append(agent)
         return failures
 
@@ -151,18 +127,13 @@ class PerEpisodeAgents:
         predicted = np.full(n, np.nan)
         failures: dict[int, str] = {}
         for slot in np.flatnonzero(live):
-            agent = self.agents[slot]
+            self.before(int(slot))
             try:
-                out = self.call(agent.act, observations[slot].copy())
-                raw, info = (out if isinstance(out, tuple) and len(out) == 2
-                             and isinstance(out[1], Mapping) else (out, {}))
+                raw, predicted[slot] = split_output(self.agents[slot].act(
+                    observations[slot].copy()))
                 actions[slot] = coerce_action(raw, self.action_dim)
-                if info.get("predicted_return") is not None:
-                    predicted[slot] = float(info["predicted_return"])
-            except StepTimeout as e:
-                failures[slot] = f"agent timed out: {e}"
             except BadAction as e:
-                failures[slot] = f"agent returned a bad action: {e}"
-            except Exception as e:
-                failures[slot] = f"agent raised {describe_exception(e)}"
+                failures[int(slot)] = f"agent returned a bad action: {e}"
+            except (Exception, SystemExit) as e:
+                failures[int(slot)] = f"agent raised {describe_exception(e)}"
         return BatchAction(actions, predicted, failures)
