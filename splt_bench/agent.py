@@ -42,7 +42,8 @@ class BatchAction:
 
 class BatchAgent(Protocol):
     """Acts for many episodes at once. May also define ``observe_batch(rewards, live)``, which
-    the runner calls after every step with the rewards of the step."""
+    the runner calls after every step with the rewards of the step, and ``lost_at_reset`` (a set
+    of slots), read after ``reset_batch``: episodes to run again from reset in a later batch."""
 
     batched: bool   # True
 

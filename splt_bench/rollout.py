@@ -191,6 +191,12 @@ class _Batch:
         if self.live[slot]:
             self.failure[slot], self.live[slot] = Failure(reason, step, source), False
 
+    def ended(self, was_live: np.ndarray) -> int:
+        """Episodes that ended since ``was_live`` (lost ones end later, when they run again)."""
+        ended = was_live & ~self.live
+        ended[list(self.lost)] = False
+        return int(ended.sum())
+
     def lose(self, slot: int) -> None:
         if self.live[slot]:
             self.lost.add(slot)
@@ -267,7 +273,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         except Exception as e:
             for slot in range(n):
                 b.fail(slot, f"agent reset failed: {describe_exception(e)}", 0)
-        on_done(int((~b.live).sum()) - len(b.lost))
+        on_done(b.ended(np.ones(n, bool)))
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
         for t in range(spec.max_steps):
             if not b.live.any():
@@ -279,7 +285,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             except Exception as e:
                 for slot in np.flatnonzero(b.live):
                     b.fail(slot, f"agent raised {describe_exception(e)}", t)
-                on_done(int(was_live.sum()))
+                on_done(b.ended(was_live))
                 break
             for slot in out.lost:
                 b.lose(slot)
@@ -306,8 +312,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             b.add(t, step, actions)
             b.live &= ~(step.terminated | step.truncated)
             obs = step.observation
-            on_done(int((was_live & ~b.live).sum()) - len(b.lost & set(np.flatnonzero(
-                was_live))))
+            on_done(b.ended(was_live))
     finally:
         vec.close()
     return b.records(), b.lost

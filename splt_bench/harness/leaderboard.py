@@ -17,6 +17,7 @@ from __future__ import annotations
 import base64
 import csv
 import fnmatch
+import functools
 import hashlib
 import html
 import io
@@ -109,13 +110,18 @@ class Row:
     key: str
     runs: list[dict[str, Any]]
     paths: list[Path] = field(default_factory=list)
+    _stats: dict[str, dict[str, float | None]] = field(default_factory=dict, repr=False)
 
     @property
     def seeds(self) -> list[int | None]:
         return [r["training_seed"] for r in self.runs]
 
     def stats(self, key: str) -> dict[str, float | None]:
-        return across_seeds(key, [r["episodes"] for r in self.runs])
+        """One metric across the row's runs, computed once (tables, CSV, plots and the page
+        all read it); rows are complete and their runs ordered before the first call."""
+        if key not in self._stats:
+            self._stats[key] = across_seeds(key, [r["episodes"] for r in self.runs])
+        return self._stats[key]
 
     def value(self, key: str) -> tuple[float | None, float | None]:
         s = self.stats(key)
@@ -145,8 +151,8 @@ def collect(paths: list[Path]) -> list[Path]:
 
 
 def headline(task: str) -> list[str]:
-    keys = [k for k in task_board(task).get("headline", []) if k in dict(
-        (c[0], c) for c in COLUMNS)]
+    known = {c[0] for c in COLUMNS}
+    keys = [k for k in task_board(task).get("headline", []) if k in known]
     return keys or ["driving_score"]
 
 
@@ -187,11 +193,15 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
         for row in rows:
             if labels.count(row.label) > 1:
                 row.label = f"{row.label} #{row.key}"
-        lead = headline(task)[0]
-        rows.sort(key=lambda row: (-(row.value(lead)[0] if row.value(lead)[0] is not None
-                                     else -np.inf), row.label))
+        rows.sort(key=functools.partial(_order, lead=headline(task)[0]))
         tables[task] = rows
     return tables
+
+
+def _order(row: Row, lead: str) -> tuple[float, str]:
+    """Best headline value first (rows without one last), then label."""
+    mean = row.value(lead)[0]
+    return (-mean if mean is not None else np.inf, row.label)
 
 
 # -- escaping -----------------------------------------------------------------------------------
