@@ -5,9 +5,9 @@ Importing the package registers every task as a Gymnasium environment
 simulator is imported until an environment is made.
 """
 
+from splt_bench.core.versions import __version__
 from splt_bench.tasks.registry import register_gymnasium_envs
 
-__version__ = "0.1.0"
 __all__ = ["__version__"]
 
 register_gymnasium_envs()

@@ -9,9 +9,9 @@ from typing import Any
 
 import numpy as np
 
+from splt_bench.core.seeding import episode_streams
 from splt_bench.data.generate import generate
 from splt_bench.oracles.brake_or_go import idm_acceleration
-from splt_bench.seeding import episode_streams
 from splt_bench.tasks.brake_or_go import BrakeOrGoEnv
 from splt_bench.tasks.registry import get_spec
 
@@ -68,18 +68,19 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     of the ``cpu`` recipe's model in fp32 and bf16."""
     import torch
 
-    from splt_bench.models.recipes import RECIPES
+    from splt_bench.agents.splt_search import plan
+    from splt_bench.models.registry import recipe
     from splt_bench.models.splt import SPLT, SPLTConfig
-    from splt_bench.planners.splt_search import plan
 
     torch.manual_seed(0)
     obs, act = torch.randn(1, 5, 4) * 10, torch.randn(1, 4, 1)
+    cpu_overrides, cpu_train = recipe("splt", "cpu")
     figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(), "candidates": 32,
                                "horizon": 5, "history": 5}
     many = (torch.randn(100, 5, 4) * 10, torch.randn(100, 4, 1))     # 100 episodes at once
-    for prefix, overrides, (o, a), n in (("", RECIPES["splt"]["cpu"][0], (obs, act), repeats),
+    for prefix, overrides, (o, a), n in (("", cpu_overrides, (obs, act), repeats),
                                           ("paper_", {}, (obs, act), repeats),
-                                          ("batch100_", RECIPES["splt"]["cpu"][0], many, 5)):
+                                          ("batch100_", cpu_overrides, many, 5)):
         model = SPLT(SPLTConfig(**overrides)).eval()
         cached = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=True), n)
         naive = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=False), n)
@@ -87,8 +88,8 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})
 
-    model = SPLT(SPLTConfig(**RECIPES["splt"]["cpu"][0]))
-    batch_size = RECIPES["splt"]["cpu"][1].batch_size
+    model = SPLT(SPLTConfig(**cpu_overrides))
+    batch_size = cpu_train.batch_size
     batch = {"observations": torch.randn(batch_size, 10, 4),
              "actions": torch.randn(batch_size, 10, 1),
              "next_observations": torch.randn(batch_size, 10, 4),
@@ -126,7 +127,7 @@ def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6,
 
     spec = get_spec(task_id)
     sim, policy = NoCrashSim(spec), autopilot(spec)
-    sumo, vehicle, simulation = sim.sumo, sim.sumo.vehicle, sim.sumo.simulation
+    vehicle = sim.sumo.vehicle
     alive = np.ones(1, bool)
 
     def drive(i: int) -> tuple[float, list[float], list[np.ndarray]]:
@@ -156,13 +157,7 @@ def bench_nocrash(task_id: str = "nocrash-train-v1", episodes: int = 6,
                 policy.act_batch(obs[None], alive)
             started = time.perf_counter()
             vehicle.setSpeed(EGO, v)
-            sumo.simulationStep()
-            for vid in simulation.getArrivedIDList():
-                if vid == EGO:
-                    arrived = True
-                else:
-                    sim._add_background(f"bg{sim.n_added}")
-                    sim.n_added += 1
+            arrived = sim.advance()
             elapsed += time.perf_counter() - started
             steps += 1
         return elapsed, steps
@@ -246,7 +241,7 @@ def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
 def bench_isolation(episodes: int = 200, repeats: int = 3) -> dict[str, Any]:
     """Per-step cost of running a user agent in a worker process, on the toy task: the same
     one-episode agent scored in-process and isolated (best of ``repeats``; loading excluded)."""
-    from splt_bench.harness.loader import load_agent
+    from splt_bench.harness.isolation import load_agent
     from splt_bench.rollout import run_episodes
 
     spec = get_spec(TOY)

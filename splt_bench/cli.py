@@ -6,13 +6,13 @@ import functools
 import json
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
-from splt_bench.errors import SpltBenchError
+from splt_bench.core.errors import SpltBenchError
 
 app = typer.Typer(help="splt-bench: offline RL benchmarks for stochastic driving.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -78,6 +78,8 @@ def generate(
     workers: Annotated[int, typer.Option(help="processes, one shard each")] = 1,
     episodes_per_shard: Annotated[int | None, typer.Option(help="default: the task spec's")] = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+    reference: Annotated[bool, typer.Option(help="then record the expert return on the task's "
+                                                 "tuning seeds (reference.json)")] = True,
 ) -> None:
     """Generate (or resume) a versioned dataset with the task's oracle recipe."""
     from splt_bench.data.generate import generate as run
@@ -90,10 +92,34 @@ def generate(
 
     manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress)
     _print_manifest(out_dir, manifest)
+    if reference:
+        _reference(out_dir)
+
+
+def _reference(path: Path) -> None:
+    from splt_bench.data import load
+    from splt_bench.data.reference import write
+
+    dataset = load(path)
+    ref, where = dataset.manifest.get("reference"), path / "manifest.json"
+    if ref is None:                 # v1 tasks: beside the manifest
+        ref, where = write(path, dataset.dataset_id, dataset.sha256, dataset.task_id), \
+            path / "reference.json"
+    out.print(f"{where}: expert return {ref['expert_return']:.4g} "
+              f"({ref['expert']} on {ref['task_id']} tuning seeds {ref['seeds']})",
+              highlight=False)
+
+
+@app.command()
+@_errors
+def reference(path: Annotated[Path, typer.Argument(help="dataset folder")]) -> None:
+    """Measure a dataset's expert return (DT(e)'s target) on its task's tuning seeds and keep it
+    beside the manifest, in reference.json (v2 tasks' manifests carry it already)."""
+    _reference(path)
 
 
 def _print_manifest(path: Path, manifest: dict) -> None:
-    from splt_bench.io import sha256_file
+    from splt_bench.core.io import sha256_file
 
     totals = manifest["totals"]
     out.print(f"{manifest['dataset_id']} in {path}: {totals['rows']} transitions, "
@@ -110,9 +136,9 @@ def verify(
     = None,
 ) -> None:
     """Check a dataset's files against its manifest (and against a published manifest)."""
+    from splt_bench.core.io import read_json
     from splt_bench.data import load
     from splt_bench.data.reader import compare_manifests
-    from splt_bench.io import read_json
 
     dataset = load(path)
     _print_manifest(path, dataset.manifest)
@@ -295,27 +321,33 @@ def tune_dt_target(
         json_file.write_text(json.dumps(report, indent=2) + "\n")
 
 
+JsonOut = Annotated[Path | None, typer.Option("--json", help="write figures here")]
+
+
+def _bench(name: str, json_file: Path | None, *args: Any) -> None:
+    """Run benchmark ``splt_bench.bench.<name>(*args)`` and report its figures."""
+    from splt_bench import bench
+
+    _report(getattr(bench, name)(*args), json_file)
+
+
 @bench_app.command("generate")
 @_errors
 def bench_generate(
     steps: Annotated[int, typer.Option(help="transitions to generate")] = 100_000,
-    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+    json_file: JsonOut = None,
 ) -> None:
     """Dataset generation wall time against a plain per-step loop over the single env."""
-    from splt_bench.bench import bench_generate as run
-
-    _report(run(steps), json_file)
+    _bench("bench_generate", json_file, steps)
 
 
 @bench_app.command("planner")
 @_errors
 def bench_planner(
-    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+    json_file: JsonOut = None,
 ) -> None:
     """SPLT decision latency, cached against naive decoding, and training samples/s."""
-    from splt_bench.bench import bench_planner as run
-
-    _report(run(), json_file)
+    _bench("bench_planner", json_file)
 
 
 @bench_app.command("nocrash")
@@ -324,24 +356,20 @@ def bench_nocrash(
     task: Annotated[str, typer.Option(help="a NoCrash task id")] = "nocrash-train-v1",
     episodes: Annotated[int, typer.Option(help="scenarios (seed i, route i)")] = 6,
     repeats: Annotated[int, typer.Option(help="runs of each loop; the best is kept")] = 3,
-    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+    json_file: JsonOut = None,
 ) -> None:
     """NoCrash env steps/s against raw libsumo steps/s on the same scenarios."""
-    from splt_bench.bench import bench_nocrash as run
-
-    _report(run(task, episodes, repeats), json_file)
+    _bench("bench_nocrash", json_file, task, episodes, repeats)
 
 
 @bench_app.command("highway")
 @_errors
 def bench_highway(
     episodes: Annotated[int, typer.Option(help="scenarios (seed i)")] = 3,
-    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+    json_file: JsonOut = None,
 ) -> None:
     """highway-leaderboard-v1 steps/s against stock highway-env on the same scenarios."""
-    from splt_bench.bench import bench_highway as run
-
-    _report(run(episodes), json_file)
+    _bench("bench_highway", json_file, episodes)
 
 
 @bench_app.command("isolation")
@@ -349,7 +377,7 @@ def bench_highway(
 def bench_isolation(
     episodes: Annotated[int, typer.Option(help="toy episodes per run")] = 200,
     repeats: Annotated[int, typer.Option(help="runs of each mode; the best is kept")] = 3,
-    json_file: Annotated[Path | None, typer.Option("--json", help="write figures here")] = None,
+    json_file: JsonOut = None,
 ) -> None:
     """Per-step cost of running a user agent in a worker process (toy task)."""
     from splt_bench.bench import bench_isolation as run

@@ -1,6 +1,6 @@
 """THE episode runner: dataset generation and scoring both run episodes through here.
 
-Episodes run in batches on a :class:`~splt_bench.tasks.vector.VecTask`. The runner checks every
+Episodes run in batches on a :class:`~splt_bench.tasks.base.VecTask`. The runner checks every
 action (shape, finiteness; out-of-space actions are clipped and counted) and every batched
 agent's output, turns an agent or simulator failure into a failed episode with its reason and
 step, records each episode's raw facts (length, km, route progress, events with their step,
@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.agent import BatchAction, BatchAgent, describe_exception
+from splt_bench.core.agents import BatchAction, BatchAgent, describe_exception, nonfinite
 from splt_bench.tasks.registry import make_vec, max_envs
 from splt_bench.tasks.spec import TaskSpec
 
@@ -81,6 +81,10 @@ class EpisodeRecord:
     def route_completion(self) -> float:
         return route_completion(self.progress_m, self.route_length_m, self.goal_reached)
 
+    @property
+    def success(self) -> bool:
+        return success(self.failure is not None, self.collisions, self.goal_reached)
+
     def raw(self) -> dict[str, Any]:
         """The episode's raw facts as stored in a results file."""
         return {"seed": self.seed, "length": self.length, "reward_sum": self.ret,
@@ -93,6 +97,11 @@ class EpisodeRecord:
                 "failure": None if self.failure is None else {
                     "reason": self.failure.reason, "step": self.failure.step,
                     "source": self.failure.source}}
+
+
+def success(failed: bool, collisions: int, goal_reached: bool | None) -> bool:
+    """THE success rule: no failure, no collision, and the goal reached where there is one."""
+    return not failed and collisions == 0 and goal_reached in (None, True)
 
 
 def route_completion(progress_m: float, route_length_m: float, goal_reached: bool | None) -> float:
@@ -162,8 +171,9 @@ def check_batch_action(out: Any, n: int, action_dim: int) -> BatchAction:
                        {int(k): v for k, v in out.failures.items()}, {int(s) for s in lost})
 
 
-class _Batch:
-    """The per-slot state of one batch of episodes while it runs."""
+class _Accumulator:
+    """The episode accumulator: each slot's facts while its batch runs (``add`` per step,
+    ``fail``/``lose`` per slot), turned into :class:`EpisodeRecord` by ``records``."""
 
     def __init__(self, spec: TaskSpec, seeds: list[int], record: bool, obs: np.ndarray) -> None:
         n, t_max = len(seeds), spec.max_steps
@@ -263,59 +273,70 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         obs = vec.reset(seeds, options)
         low = vec.action_space.low.astype(np.float64)
         high = vec.action_space.high.astype(np.float64)
-        b = _Batch(spec, seeds, record, obs)
-        try:
-            reset = agent.reset_batch(spec, seeds) or {}
-            for slot, reason in dict(reset).items():
-                b.fail(int(slot), f"agent reset failed: {reason}", 0)
-            for slot in getattr(agent, "lost_at_reset", ()):
-                b.lose(int(slot))
-        except Exception as e:
-            for slot in range(n):
-                b.fail(slot, f"agent reset failed: {describe_exception(e)}", 0)
+        b = _Accumulator(spec, seeds, record, obs)
+        _reset_agent(b, agent)
         on_done(b.ended(np.ones(n, bool)))
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
         for t in range(spec.max_steps):
             if not b.live.any():
                 break
             was_live = b.live.copy()
-            try:
-                out = check_batch_action(agent.act_batch(obs, b.live.copy()), n,
-                                         spec.action_dim)
-            except Exception as e:
-                for slot in np.flatnonzero(b.live):
-                    b.fail(slot, f"agent raised {describe_exception(e)}", t)
+            actions = _act(b, agent, obs, t)
+            if actions is None:                           # the agent raised: all slots failed
                 on_done(b.ended(was_live))
                 break
-            for slot in out.lost:
-                b.lose(slot)
-            for slot, reason in out.failures.items():
-                b.fail(slot, reason, t)
-            actions = out.actions
-            for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(actions), axis=1)):
-                b.fail(slot, "agent returned a bad action: action is not finite: "
-                       f"{actions[slot].tolist()}", t)
-            if t == 0 and out.predicted_return is not None:
-                p = out.predicted_return
-                for slot in np.flatnonzero(b.live & np.isinf(p)):
-                    b.fail(slot, f"agent returned a bad predicted_return: {p[slot]}", t)
-                b.predicted = np.where(b.live, p, np.nan)
-            actions = np.where(b.live[:, None], actions, 0.0)
-            outside = np.any((actions < low) | (actions > high), axis=1)
-            b.clipped += b.live & outside
-            actions = np.clip(actions, low, high)
-            step = vec.step(actions)
+            b.clipped += b.live & np.any((actions < low) | (actions > high), axis=1)
+            applied = np.clip(actions, low, high)
+            step = vec.step(applied)
             if observe is not None:
                 observe(step.reward, b.live.copy())
             for slot, reason in step.failures.items():
                 b.fail(slot, reason, t, "simulator")
-            b.add(t, step, actions)
+            b.add(t, step, applied)
             b.live &= ~(step.terminated | step.truncated)
             obs = step.observation
             on_done(b.ended(was_live))
     finally:
         vec.close()
     return b.records(), b.lost
+
+
+def _reset_agent(b: _Accumulator, agent: BatchAgent) -> None:
+    """Reset the agent on the batch's seeds; its reported failures and lost slots end there."""
+    try:
+        reset = agent.reset_batch(b.spec, b.seeds) or {}
+        for slot, reason in dict(reset).items():
+            b.fail(int(slot), f"agent reset failed: {reason}", 0)
+        for slot in getattr(agent, "lost_at_reset", ()):
+            b.lose(int(slot))
+    except Exception as e:
+        for slot in range(len(b.seeds)):
+            b.fail(slot, f"agent reset failed: {describe_exception(e)}", 0)
+
+
+def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndarray | None:
+    """Step t's checked actions (zero where not live), or None when the agent itself raised."""
+    try:
+        out = check_batch_action(agent.act_batch(obs, b.live.copy()), len(b.seeds),
+                                 b.spec.action_dim)
+    except Exception as e:
+        for slot in np.flatnonzero(b.live):
+            b.fail(slot, f"agent raised {describe_exception(e)}", t)
+        return None
+    for slot in out.lost:
+        b.lose(slot)
+    for slot, reason in out.failures.items():
+        b.fail(slot, reason, t)
+    for slot in np.flatnonzero(b.live):
+        reason = nonfinite(out.actions[slot])
+        if reason:
+            b.fail(slot, f"agent returned a bad action: {reason}", t)
+    if t == 0 and out.predicted_return is not None:
+        p = out.predicted_return
+        for slot in np.flatnonzero(b.live & np.isinf(p)):
+            b.fail(slot, f"agent returned a bad predicted_return: {p[slot]}", t)
+        b.predicted = np.where(b.live, p, np.nan)
+    return np.where(b.live[:, None], out.actions, 0.0)
 
 
 def _event_columns(ev) -> dict[str, np.ndarray]:

@@ -1,9 +1,15 @@
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
+import torch
 
 from splt_bench.tasks import get_spec
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")   # worker processes the tests start inherit it
+torch.set_num_threads(1)   # every test runs torch on one thread (2-core machines, CI)
 
 TOY = "brake-or-go-v1"
 

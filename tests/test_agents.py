@@ -3,8 +3,9 @@ import textwrap
 import numpy as np
 import pytest
 
-from splt_bench.errors import AgentSpecError
-from splt_bench.harness.loader import load_agent, parse_value
+from splt_bench.agents.loader import parse_value
+from splt_bench.core.errors import AgentSpecError
+from splt_bench.harness.isolation import load_agent
 from splt_bench.harness.score import score
 
 AGENTS = '''
@@ -35,7 +36,7 @@ class BadSlot:
     def reset_batch(self, task, seeds):
         self.n = len(seeds)
     def act_batch(self, observations, live):
-        from splt_bench.agent import BatchAction
+        from splt_bench.core.agents import BatchAction
         return BatchAction(np.zeros((self.n, 1)), failures={999: "x"})
 
 def bad_slot():
@@ -238,7 +239,7 @@ def test_agent_options_have_ranges(toy_spec, spec, match):
     ({"step_timeout": float("nan")}, "--step-timeout"), ({"batch_size": 0}, "--batch-size"),
 ])
 def test_run_options_have_ranges(kw, match):
-    from splt_bench.errors import OptionsError
+    from splt_bench.core.errors import OptionsError
 
     with pytest.raises(OptionsError, match=match):
         score("brake-or-go-v1", "random", 2, progress=False, **kw)

@@ -4,7 +4,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import splt_bench  # noqa: F401 - registers the envs
-from splt_bench.errors import OptionsError
+from splt_bench.core.errors import OptionsError
 from splt_bench.harness.score import score
 from splt_bench.tasks.brake_or_go import BrakeOrGoEnv, BrakeOrGoVec, eval_options
 
@@ -19,7 +19,9 @@ def test_gymnasium_make_and_check_env():
     check_env(env.unwrapped, skip_render_check=True)
     obs, info = env.reset(seed=3)
     assert obs.dtype == np.float32 and env.observation_space.contains(obs)
-    assert set(info) >= {"crashed", "lead_stops", "distance_m", "speed"}
+    assert set(info) >= {"seed", "lead_stops", "speed", "gap"} and info["seed"] == 3
+    *_, info = env.step(np.zeros(1, np.float32))
+    assert set(info) >= {"crashed", "collision", "lead_stops", "distance_m", "speed", "gap"}
 
 
 def test_first_step_by_hand(toy_spec):
@@ -74,7 +76,7 @@ def test_time_limit_truncates_after_40_steps(toy_spec):
 def test_options_subset_keeps_the_other_draws(toy_spec):
     env = BrakeOrGoEnv(toy_spec)
     base, _ = env.reset(seed=42)
-    forced, _ = env.reset(seed=42, options={"lead_stops": not env._vec.lead_stops[0]})
+    forced, _ = env.reset(seed=42, options={"lead_stops": not env.vec.lead_stops[0]})
     np.testing.assert_array_equal(base, forced)
     again, _ = env.reset(seed=42)
     np.testing.assert_array_equal(base, again)

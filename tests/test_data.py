@@ -6,11 +6,11 @@ import pyarrow.parquet as pq
 import pytest
 
 import splt_bench.data.generate as gen
+from splt_bench.core.errors import DatasetError
+from splt_bench.core.io import sha256_file
+from splt_bench.core.resources import datasets_dir
 from splt_bench.data import load
 from splt_bench.data.generate import generate
-from splt_bench.errors import DatasetError
-from splt_bench.io import sha256_file
-from splt_bench.resources import datasets_dir
 
 TOY = "brake-or-go-v1"
 
@@ -164,3 +164,43 @@ def test_committed_default_dataset_manifest_is_reproduced(tmp_path):
     if manifest["libraries"]["pyarrow"] == committed["libraries"]["pyarrow"]:
         assert [s["sha256"] for s in manifest["shards"]] == [
             s["sha256"] for s in committed["shards"]]
+
+
+def test_a_new_task_version_carries_its_features_and_reference_in_its_data(tmp_path,
+                                                                          monkeypatch):
+    """A spec that declares its observation itself (v2 on): the manifest and every shard's
+    schema metadata carry the features, and the manifest the expert return."""
+    import json
+
+    import pyarrow.parquet as pq
+
+    from splt_bench.core.resources import tasks_dir
+    from splt_bench.data.generate import generate
+    from splt_bench.data.reference import expert_return
+    from splt_bench.tasks import registry
+
+    tasks = tmp_path / "tasks"
+    tasks.mkdir()
+    v1 = (tasks_dir() / "brake-or-go-v1.toml").read_text()
+    v2 = v1.replace('id = "brake-or-go-v1"', 'id = "brake-or-go-v2"').replace(
+        "version = 1\n", "version = 2\n", 1)
+    (tasks / "brake-or-go-v2.toml").write_text(v2 + """
+[observation]
+features = [{ name = "ego_x", unit = "m" }, { name = "ego_v", unit = "m/s" },
+            { name = "lead_x", unit = "m" }, { name = "lead_v", unit = "m/s" }]
+""")
+    monkeypatch.setattr(registry, "tasks_dir", lambda: tasks)
+    registry._specs.cache_clear()
+    try:
+        manifest = generate("brake-or-go-v2", 200, 0, tmp_path / "d", progress=False)
+        features = [["ego_x", "m"], ["ego_v", "m/s"], ["lead_x", "m"], ["lead_v", "m/s"]]
+        assert manifest["task"]["observation_features"] == features
+        assert manifest["reference"]["seeds"] == [1000, 1100]
+        shard = pq.read_schema(tmp_path / "d" / manifest["shards"][0]["path"])
+        assert json.loads(shard.metadata[b"splt_bench"])["observation_features"] == features
+        sha = load(tmp_path / "d").sha256
+        dataset = {"id": manifest["dataset_id"], "manifest_sha256": sha,
+                   "path": str(tmp_path / "d")}
+        assert expert_return(dataset) == manifest["reference"]["expert_return"]
+    finally:
+        registry._specs.cache_clear()

@@ -3,7 +3,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 from splt_bench.bench import _world_digest
-from splt_bench.errors import OptionsError
+from splt_bench.core.errors import OptionsError
 from splt_bench.oracles.highway import autopilot
 from splt_bench.rollout import run_episodes
 from splt_bench.tasks import get_spec
@@ -111,10 +111,10 @@ def test_events_on_hand_built_states(spec):
     lane = env.road.network.get_lane(ego.lane_index)
     ego.position = lane.position(lane.local_coordinates(ego.position)[0], 2.2)  # on a marking
     ego.heading, ego.speed = lane.heading_at(0), 20.0
-    departures = sum(env.task_step(np.zeros(2)).lane_departure for _ in range(30))
+    departures = sum(env.task_step(np.zeros(2)).infractions["lane_departure"] for _ in range(30))
     assert departures == 1                                 # once per stretch, after 2 s
     ego.speed = 36.0
-    speeding = [env.task_step(np.array([1.0, 0.0])).speeding for _ in range(5)]
+    speeding = [env.task_step(np.array([1.0, 0.0])).infractions["speeding"] for _ in range(5)]
     assert speeding == [True, False, False, False, False]
 
 
@@ -134,7 +134,7 @@ def test_collision_and_off_road_end_the_episode(spec):
         r = env.task_step(np.array([0.0, 1.0]))             # full steering: leaves the road
         if r.terminated:
             break
-    assert r.off_road and r.terminated
+    assert r.infractions["off_road"] and r.terminated
 
 
 def test_autopilot_drives_the_route(spec):

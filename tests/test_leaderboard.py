@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from splt_bench.errors import ResultsError
+from splt_bench.core.errors import ResultsError
 from splt_bench.harness.leaderboard import build_rows, collect, csv_text, markdown, publish
 from splt_bench.harness.rescore import rescore
 from splt_bench.harness.results import load_results

@@ -45,7 +45,6 @@ def test_infraction_penalties_multiply():
     assert infraction_penalty(1, {"red_light": 1}) == pytest.approx(0.6 * 0.7)
     assert infraction_penalty(0, {"red_light": 2, "stop_sign": 1}) == pytest.approx(
         0.7 ** 2 * LB1_PENALTY["stop_sign"])
-    assert infraction_penalty(0, {}, off_road_pct=25.0) == pytest.approx(0.75)
 
 
 def test_goal_sets_full_completion(toy_spec):

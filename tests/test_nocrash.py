@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from splt_bench.errors import OptionsError
+from splt_bench.core.errors import OptionsError
+from splt_bench.core.resources import tasks_dir
 from splt_bench.harness.score import score
 from splt_bench.oracles.nocrash import autopilot
-from splt_bench.resources import tasks_dir
 from splt_bench.rollout import run_episodes
 from splt_bench.tasks import get_spec
 from splt_bench.tasks.nocrash import vec as nocrash_vec
@@ -43,8 +43,8 @@ def drive(sim, seed, route, policy, spec, max_steps=None):
         action = policy.act_batch(obs[None], np.ones(1, bool)).actions[0]
         r = sim.step(action)
         trace.append(r.observation)
-        events += [k for k in ("collision", "red_light", "lane_invasion", "blocked", "goal")
-                   if getattr(r, k)]
+        events += [k for k in ("collision", "goal") if getattr(r, k)]
+        events += [k for k, happened in r.infractions.items() if happened]
         obs = r.observation
         if r.terminated or r.truncated or (max_steps and sim.t >= max_steps):
             return np.array(trace), r, events

@@ -19,7 +19,7 @@ def test_wheel_carries_task_specs_and_dataset_cards(tmp_path):
 
 
 def test_resources_resolve():
-    from splt_bench.resources import datasets_dir, tasks_dir
+    from splt_bench.core.resources import datasets_dir, tasks_dir
 
     assert (tasks_dir() / "brake-or-go-v1.toml").is_file()
     assert (datasets_dir() / "brake-or-go-v1" / "idm-mix-v1" / "manifest.json").is_file()

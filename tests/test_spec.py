@@ -1,10 +1,10 @@
 import pytest
 
-from splt_bench.errors import SpecError, UnknownTaskError
+from splt_bench.core.errors import SpecError, UnknownTaskError
 from splt_bench.tasks import get_spec, list_tasks
 from splt_bench.tasks.spec import load_spec
 
-GOOD = (__import__("splt_bench.resources", fromlist=["x"]).tasks_dir()
+GOOD = (__import__("splt_bench.core.resources", fromlist=["x"]).tasks_dir()
         / "brake-or-go-v1.toml").read_text()
 
 
@@ -54,3 +54,48 @@ def test_missing_and_mistyped_fields_name_the_field(tmp_path):
 def test_unknown_task():
     with pytest.raises(UnknownTaskError, match="unknown task 'nope-v1'.*brake-or-go-v1"):
         get_spec("nope-v1")
+
+
+FEATURES = """
+[observation]
+features = [
+  { name = "ego_x", unit = "m" }, { name = "ego_v", unit = "m/s" },
+  { name = "lead_x", unit = "m" }, { name = "lead_v", unit = "m/s" },
+]
+
+[models.splt]
+n_w = 1
+"""
+
+
+def test_v1_specs_declare_features_and_model_defaults_beside_them():
+    for spec in list_tasks():
+        assert len(spec.features) == spec.obs_dim and not spec.declared_inline
+    toy = get_spec("brake-or-go-v1")
+    assert [f.name for f in toy.features] == ["ego_x", "ego_v", "lead_x", "lead_v"]
+    assert toy.feature("lead_v") == 3 and toy.model_defaults["splt"]["history"] == 5
+    assert get_spec("highway-leaderboard-v1").feature("FL.present") == 35
+    with pytest.raises(SpecError, match="no feature 'gap'"):
+        toy.feature("gap")
+
+
+def test_a_spec_may_declare_its_observation_itself(tmp_path):
+    spec = load_spec(write(tmp_path, GOOD + FEATURES))
+    assert spec.declared_inline and spec.feature("lead_x") == 2
+    assert spec.model_defaults == {"splt": {"n_w": 1}}
+    (tmp_path / "declared").mkdir()
+    (tmp_path / "declared" / "brake-or-go-v1.toml").write_text(FEATURES)
+    with pytest.raises(SpecError, match="declares its observation and models itself"):
+        load_spec(write(tmp_path, GOOD + FEATURES))
+
+
+@pytest.mark.parametrize("change, match", [
+    (lambda t: t.replace('{ name = "lead_v", unit = "m/s" },', ""),
+     "3 features for obs_dim = 4"),
+    (lambda t: t.replace('"lead_v"', '"ego_x"'), "'ego_x' appears twice"),
+    (lambda t: t.replace('"ego_v", unit = "m/s"', '"ego_v", unit = 1'),
+     r"'observation.features\[1\].unit' = 1 should be str"),
+])
+def test_bad_feature_declarations_name_the_field(tmp_path, change, match):
+    with pytest.raises(SpecError, match=match):
+        load_spec(write(tmp_path, GOOD + change(FEATURES)))

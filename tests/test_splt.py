@@ -6,15 +6,16 @@ import numpy as np
 import pytest
 import torch
 
+from splt_bench.agents.splt_search import aggregate, candidate_grid, plan, select
+from splt_bench.core.errors import AgentSpecError
 from splt_bench.data import load
-from splt_bench.errors import AgentSpecError
 from splt_bench.harness.score import score
 from splt_bench.models import checkpoint
+from splt_bench.models.config import TrainConfig
 from splt_bench.models.latents import enumerate_latents, kl_to_uniform_bits, pair_indices
 from splt_bench.models.recipes import fit
 from splt_bench.models.splt import SPLT, SPLTConfig
-from splt_bench.models.train import TrainConfig, train
-from splt_bench.planners.splt_search import aggregate, candidate_grid, plan, select
+from splt_bench.models.train import train
 
 TINY = dict(n_layer=1, n_head=2, n_embd=32)
 
@@ -85,49 +86,29 @@ def tiny_model(dataset):
     return model
 
 
-def test_short_training_lowers_the_loss_and_round_trips(small_dataset, tmp_path):
+def test_short_training_lowers_the_loss_and_round_trips(small_dataset, tmp_path, monkeypatch):
     dataset = load(small_dataset)
     model = tiny_model(dataset)
-    cfg = TrainConfig(updates=80, batch_size=64, lr=3e-3, warmup=5, checkpoint_every=1000)
+    cfg = TrainConfig(updates=80, batch_size=64, lr=3e-3, warmup=5, schedule="cosine",
+                      checkpoint_every=1000)
+    used, step = [], torch.optim.AdamW.step
+
+    def spy(self, *args, **kwargs):        # the learning rate each optimiser step really used
+        used.append(self.param_groups[0]["lr"])
+        return step(self, *args, **kwargs)
+
+    monkeypatch.setattr(torch.optim.AdamW, "step", spy)
     meta = train(model, "splt", dataset.windows(10), cfg, tmp_path / "ckpt",
                  {"training_seed": 0}, progress=False)
     history = meta["loss_history"]
     assert history[-1]["loss"] < 0.7 * history[0]["loss"]
-    assert history[1]["lr"] == pytest.approx(cfg.lr_at(50))           # the lr really used
+    assert len(used) == 80 and used[0] == pytest.approx(3e-3 / 5)    # warmup, then cosine
+    assert used[50] == pytest.approx(cfg.lr_at(50)) and used[79] < used[50] < used[5]
+    assert history[1]["lr"] == used[50]
     loaded, config, _ = checkpoint.load(tmp_path / "ckpt")
     assert config["kind"] == "splt" and config["train"]["updates"] == 80
     obs, act = torch.randn(2, 5, 4) * 5, torch.randn(2, 4, 1)
     torch.testing.assert_close(plan(model.eval(), obs, act, 5)[2], plan(loaded, obs, act, 5)[2])
-
-
-class Interrupt(Exception):
-    pass
-
-
-def test_training_resumes_after_an_interruption(small_dataset, tmp_path, monkeypatch):
-    dataset = load(small_dataset)
-    windows = dataset.windows(10)
-    cfg = TrainConfig(updates=30, batch_size=32, lr=1e-3, checkpoint_every=10)
-    train(tiny_model(dataset), "splt", windows, cfg, tmp_path / "full", {}, progress=False)
-
-    model = tiny_model(dataset)
-    real_loss, calls = model.loss, []
-
-    def flaky(batch):
-        calls.append(1)
-        if len(calls) == 25:
-            raise Interrupt
-        return real_loss(batch)
-
-    monkeypatch.setattr(model, "loss", flaky)
-    with pytest.raises(Interrupt):
-        train(model, "splt", windows, cfg, tmp_path / "resumed", {}, progress=False)
-    assert checkpoint.latest_training_state(tmp_path / "resumed").name == "step-0000020"
-    train(tiny_model(dataset), "splt", windows, cfg, tmp_path / "resumed", {}, progress=False)
-    a, _, _ = checkpoint.load(tmp_path / "full")
-    b, _, _ = checkpoint.load(tmp_path / "resumed")
-    for (name, x), (_, y) in zip(a.state_dict().items(), b.state_dict().items()):
-        torch.testing.assert_close(x, y, msg=name)
 
 
 def test_rerunning_a_finished_run_keeps_it_and_other_settings_are_refused(small_dataset,

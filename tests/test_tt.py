@@ -1,7 +1,7 @@
 import torch
 
+from splt_bench.agents.tt_beam import BeamConfig, beam_plan, filter_logits
 from splt_bench.models.tt import TT, TTConfig
-from splt_bench.planners.tt_beam import BeamConfig, beam_plan, filter_logits
 
 CFG = TTConfig(n_layer=1, n_head=2, n_embd=16, n_bins=10)
 

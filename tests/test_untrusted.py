@@ -5,8 +5,8 @@ import shutil
 
 import pytest
 
+from splt_bench.core.errors import DatasetError, SpltBenchError
 from splt_bench.data import load
-from splt_bench.errors import DatasetError, SpltBenchError
 
 
 @pytest.fixture
@@ -90,7 +90,7 @@ def test_verify_cli_gives_one_line_and_exit_2(dataset):
     ({"n_embd": 32}, "has shape"),
 ])
 def test_hostile_checkpoint_configs_allocate_nothing(tmp_path, change, match):
-    from splt_bench.harness.loader import reference_checkpoint
+    from splt_bench.agents.loader import reference_checkpoint
     from splt_bench.models import checkpoint
 
     folder = tmp_path / "ck"

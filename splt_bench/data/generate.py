@@ -13,25 +13,24 @@ episode table, the statistics and, last, ``manifest.json`` are written at the en
 from __future__ import annotations
 
 import multiprocessing as mp
-import platform
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from tqdm import tqdm
 
-from splt_bench.data import schema
-from splt_bench.errors import DatasetError
-from splt_bench.io import atomic_write, atomic_write_json, read_json, sha256_file
+from splt_bench.core.errors import DatasetError
+from splt_bench.core.io import atomic_write, atomic_write_json, read_json, sha256_file
+from splt_bench.core.seeding import episode_streams
+from splt_bench.core.versions import library_versions
+from splt_bench.data import reference, schema
+from splt_bench.oracles import oracle_of
 from splt_bench.rollout import EpisodeRecord, run_episodes
-from splt_bench.seeding import episode_streams
-from splt_bench.tasks.registry import backend, get_spec, max_envs, resolve
+from splt_bench.tasks.registry import get_spec, max_envs
 
 GENERATOR_VERSION = "1"
-LIBRARIES = ("splt-bench", "numpy", "pyarrow", "gymnasium", "torch", "highway-env", "libsumo")
 
 
 @dataclass(frozen=True)
@@ -49,15 +48,6 @@ class GenerateConfig:
                 "recipe": {"name": spec.dataset.name, "version": spec.dataset.version,
                            "oracle": spec.dataset.oracle, **spec.dataset.params}}
 
-
-def library_versions() -> dict[str, str]:
-    versions = {"python": platform.python_version()}
-    for name in LIBRARIES:
-        try:
-            versions[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            versions[name] = "not installed"
-    return versions
 
 
 def dataset_id(task_id: str) -> str:
@@ -77,7 +67,7 @@ def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = 
     ids = range(index * config.episodes_per_shard, (index + 1) * config.episodes_per_shard)
     streams = [episode_streams(config.seed, i) for i in ids]
     seeds = [episode_reset_seed(spec.id, word) for word, _, _ in streams]
-    oracle = resolve(backend(spec).oracle)
+    oracle = oracle_of(spec)
     policy, params = oracle.dataset_policy(spec, spec.dataset, [s[1] for s in streams],
                                            [s[2] for s in streams])
     records = run_episodes(spec, policy, seeds, record=True,
@@ -117,7 +107,7 @@ def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], in
                      "length": r.length, "seed": r.seed, **p, "return": r.ret,
                      "terminated": r.terminated, "truncated": r.truncated,
                      "crashed": r.collisions > 0,
-                     "success": r.collisions == 0 and r.goal_reached in (None, True),
+                     "success": r.success,
                      "km_driven": r.distance_m / 1000.0, "collisions": r.collisions,
                      "rc_pct": r.route_completion})
         offset += r.length
@@ -131,6 +121,8 @@ def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[Ep
     meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec.id),
             "shard": index, "base_seed": config.seed, "generator_version": GENERATOR_VERSION,
             "task_spec_sha256": spec.sha256}
+    if spec.declared_inline:            # new task versions: the features travel with the data
+        meta["observation_features"] = spec.features_table()
     table = schema.transitions_table(_shard_columns(records, first_id), meta)
     path = out / schema.shard_name(index)
     atomic_write(path, lambda tmp: schema.write_table(table, tmp))
@@ -273,6 +265,9 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
         "command": " ".join(["splt-bench", "generate", spec.id, "--steps", str(config.steps),
                              "--seed", str(config.seed)]),
     }
+    if spec.declared_inline:            # new task versions: the manifest carries them
+        manifest["task"]["observation_features"] = spec.features_table()
+        manifest["reference"] = reference.measure(spec)
     atomic_write_json(out / schema.MANIFEST, manifest)
     (out / schema.PROGRESS).unlink(missing_ok=True)
     dataset = load(out)

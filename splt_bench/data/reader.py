@@ -1,7 +1,7 @@
 """``splt_bench.data.load(DIR)``: verified access to a generated dataset.
 
 Opening a dataset checks the manifest's format version and every shard's sha256 and schema
-metadata; any mismatch is a :class:`~splt_bench.errors.DatasetError` naming the file.
+metadata; any mismatch is a :class:`~splt_bench.core.errors.DatasetError` naming the file.
 """
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from splt_bench.core.errors import DatasetError
+from splt_bench.core.io import atomic_write_json, read_json, sha256_file
 from splt_bench.data import schema
-from splt_bench.errors import DatasetError
-from splt_bench.io import atomic_write_json, read_json, sha256_file
 
 STD_FLOOR = 1e-6
 

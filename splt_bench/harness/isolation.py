@@ -2,7 +2,7 @@
 
 ``splt-bench score`` runs ``module:factory`` and checkpoint agents in a child process (its own
 session, so Ctrl-C reaches only the harness) behind :class:`IsolatedAgent`, a
-:class:`~splt_bench.agent.BatchAgent` proxy. The harness waits for each answer with a deadline
+:class:`~splt_bench.core.agents.BatchAgent` proxy. The harness waits for each answer with a deadline
 that it enforces itself, so a step that keeps the GIL, hangs in ``__array__`` or never returns
 is killed all the same; ``sys.exit``, ``os._exit``, a segfault or the memory limit end the worker.
 
@@ -33,8 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.agent import BatchAction, PerEpisodeAgents, describe_exception
-from splt_bench.errors import SpltBenchError
+from splt_bench.agents.loader import LoadedAgent, is_user_agent, parse_agent
+from splt_bench.agents.loader import load_agent as build_agent
+from splt_bench.core.agents import BatchAction, PerEpisodeAgents, describe_exception
+from splt_bench.core.errors import SpltBenchError
 from splt_bench.tasks.spec import TaskSpec
 
 LOAD_GRACE_S = 60.0     # loading may take this much beyond --step-timeout (torch, a checkpoint)
@@ -220,7 +222,7 @@ class WorkerError(Exception):
 
 
 class IsolatedAgent:
-    """A :class:`~splt_bench.agent.BatchAgent` whose agent lives in a worker process."""
+    """A :class:`~splt_bench.core.agents.BatchAgent` whose agent lives in a worker process."""
 
     batched = True
 
@@ -237,7 +239,7 @@ class IsolatedAgent:
         self.n = 0
 
     def _start(self) -> _Worker:
-        from splt_bench.errors import AgentSpecError
+        from splt_bench.core.errors import AgentSpecError
 
         try:
             return _Worker(self.text, self.spec, self.memory_gb, self.threads,
@@ -341,8 +343,21 @@ def serve(rx: int, tx: int) -> None:
         _write(tx, reply)
 
 
+def load_agent(text: str, spec: TaskSpec, step_timeout: float = 30.0, isolate: bool = True,
+               memory_gb: float | None = None, threads: int = 1) -> LoadedAgent:
+    """The harness's agent loader: built-ins in this process; user agents (checkpoints,
+    factories) in a worker process unless ``isolate`` is False. Agent strings are parsed and
+    checked here first, so a bad one fails with its one-line error before a worker starts."""
+    if not isolate or not is_user_agent(text):
+        return build_agent(text, spec)
+    parse_agent(text)
+    agent = IsolatedAgent(text, spec, step_timeout, memory_gb, threads)
+    m = agent.meta
+    return LoadedAgent(agent, text, m["source"], m["name"], m["params"], m["label"],
+                       m["config"], m["dataset"], m["training_seed"])
+
+
 def _load(msg: dict[str, Any], tx: int) -> tuple[Any, TaskSpec, dict[str, Any]]:
-    from splt_bench.harness.loader import load_agent
     from splt_bench.tasks.registry import get_spec
 
     limit = int(float(msg["memory_gb"]) * 2**30)
@@ -351,7 +366,7 @@ def _load(msg: dict[str, Any], tx: int) -> tuple[Any, TaskSpec, dict[str, Any]]:
     os.environ.setdefault("OMP_NUM_THREADS", str(threads))
     sys.path[:0] = [p for p in msg["sys_path"] if isinstance(p, str) and p not in sys.path]
     spec = get_spec(msg["task"])
-    loaded = load_agent(msg["text"], spec, isolate=False)
+    loaded = build_agent(msg["text"], spec)
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(threads)
     agent = loaded.agent

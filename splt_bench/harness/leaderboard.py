@@ -32,12 +32,13 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.errors import ResultsError
-from splt_bench.harness.metrics import SCORING_VERSION, across_seeds
+from splt_bench.core.errors import ResultsError
+from splt_bench.core.io import atomic_write_bytes, dumps_json
+from splt_bench.core.resources import data_dir
+from splt_bench.core.versions import SCORING_VERSION
+from splt_bench.harness.metrics import across_seeds
 from splt_bench.harness.results import load_results
-from splt_bench.io import atomic_write_bytes, dumps_json
-from splt_bench.models import RUNTIME_ONLY
-from splt_bench.resources import data_dir
+from splt_bench.models.config import RUNTIME_ONLY
 
 COLUMNS = (  # (summary key, header, decimals)
     ("return", "Return", 1),

@@ -37,15 +37,14 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.rollout import COLLISION, route_completion
+from splt_bench.core.seeding import BOOTSTRAP_SEED
+from splt_bench.rollout import COLLISION, route_completion, success
 from splt_bench.tasks.spec import TaskSpec
 
-SCORING_VERSION = "splt-1"
 LB1_PENALTY = {"collision_vehicle": 0.60, "collision_pedestrian": 0.50, "collision_static": 0.65,
                "red_light": 0.70, "stop_sign": 0.80}
 MIN_KM = 0.001          # Leaderboard 2.0's floor on km driven for per-km rates
 BOOTSTRAP = 2000        # resamples for bootstrap intervals
-BOOTSTRAP_SEED = 0
 # summary key -> (episode field, how it aggregates, range)
 METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
     "return": ("return", "mean", None),
@@ -72,13 +71,12 @@ def event_penalty(spec: TaskSpec) -> float:
     return 0.0
 
 
-def infraction_penalty(collisions: int, infractions: dict[str, int],
-                       off_road_pct: float = 0.0) -> float:
+def infraction_penalty(collisions: int, infractions: dict[str, int]) -> float:
     """LB 1.0 multiplicative penalty; plain ``collisions`` count as vehicle collisions."""
     penalty = LB1_PENALTY["collision_vehicle"] ** collisions
     for kind, count in infractions.items():
         penalty *= LB1_PENALTY.get(kind, 1.0) ** count
-    return penalty * (1.0 - off_road_pct / 100.0)
+    return penalty
 
 
 def agent_failed(raw: dict[str, Any]) -> bool:
@@ -96,13 +94,11 @@ def derive_episode(raw: dict[str, Any], spec: TaskSpec) -> dict[str, Any]:
             infractions[e["type"]] = infractions.get(e["type"], 0) + 1
     infractions = dict(sorted(infractions.items()))
     rc = route_completion(raw["progress_m"], raw["route_length_m"], raw["goal_reached"])
-    success = (raw["failure"] is None and collisions == 0
-               and raw["goal_reached"] in (None, True))
     duration = raw["length"] * spec.dt
     ds = 0.0 if failed else max(0.0, rc * infraction_penalty(collisions, infractions))
     return {
         "return": raw["reward_sum"] - (event_penalty(spec) if failed else 0.0),
-        "success": bool(success),
+        "success": success(raw["failure"] is not None, collisions, raw["goal_reached"]),
         "route_completion": rc,
         "driving_score": ds,
         "speed": 1000.0 * raw["km"] / duration if duration > 0 else 0.0,

@@ -16,10 +16,12 @@ import re
 from pathlib import Path
 from typing import Any
 
-from splt_bench.errors import ResultsError
-from splt_bench.harness.metrics import SCORING_VERSION, episode_record, summarize
-from splt_bench.harness.results import SCHEMA_VERSION, read_results, task_of, validate
-from splt_bench.io import atomic_write_json, sha256_file
+from splt_bench.core.errors import ResultsError
+from splt_bench.core.io import atomic_write_json, sha256_file
+from splt_bench.core.versions import RESULTS_SCHEMA_VERSION as SCHEMA_VERSION
+from splt_bench.core.versions import SCORING_VERSION
+from splt_bench.harness.metrics import episode_record, summarize
+from splt_bench.harness.results import read_results, task_of, validate
 from splt_bench.rollout import COLLISION
 from splt_bench.tasks.registry import backend, eval_route_length
 from splt_bench.tasks.spec import TaskSpec

@@ -16,9 +16,9 @@ from typing import Any
 
 import jsonschema
 
-from splt_bench.errors import ResultsError
+from splt_bench.core.errors import ResultsError
+from splt_bench.core.versions import RESULTS_SCHEMA_VERSION, SCORING_VERSION
 
-SCHEMA_VERSION = "2.0"
 TOLERANCE = 1e-9
 
 
@@ -78,14 +78,13 @@ def read_results(path: Path) -> dict[str, Any]:
 
 def load_results(path: Path) -> dict[str, Any]:
     """A validated, consistent results file of the current schema and scoring version."""
-    from splt_bench.harness.metrics import SCORING_VERSION
 
     results = read_results(path)
     found = results.get("schema_version")
-    if found != SCHEMA_VERSION or results.get("scoring_version") != SCORING_VERSION:
+    if found != RESULTS_SCHEMA_VERSION or results.get("scoring_version") != SCORING_VERSION:
         raise ResultsError(f"{path}: schema {found!r}, scoring version "
                            f"{results.get('scoring_version')!r}; this splt-bench reads "
-                           f"{SCHEMA_VERSION} / {SCORING_VERSION}: run `splt-bench rescore "
+                           f"{RESULTS_SCHEMA_VERSION} / {SCORING_VERSION}: run `splt-bench rescore "
                            f"{path}`")
     validate(results, str(path))
     check_consistent(results, str(path))

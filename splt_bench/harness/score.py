@@ -13,13 +13,14 @@ from typing import Any
 
 from tqdm import tqdm
 
-from splt_bench import __version__
-from splt_bench.data.generate import library_versions
-from splt_bench.errors import OptionsError, SpltBenchError
-from splt_bench.harness.loader import LoadedAgent, load_agent
-from splt_bench.harness.metrics import SCORING_VERSION, episode_record, summarize
-from splt_bench.harness.results import SCHEMA_VERSION, validate
-from splt_bench.io import atomic_write_json
+from splt_bench.agents.loader import LoadedAgent
+from splt_bench.core.errors import OptionsError, SpltBenchError
+from splt_bench.core.io import atomic_write_json
+from splt_bench.core.versions import RESULTS_SCHEMA_VERSION as SCHEMA_VERSION
+from splt_bench.core.versions import SCORING_VERSION, __version__, library_versions
+from splt_bench.harness.isolation import load_agent
+from splt_bench.harness.metrics import episode_record, summarize
+from splt_bench.harness.results import validate
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec

@@ -2,7 +2,7 @@
 
 The same two-token-per-step decoder as SPLT's policy decoder, without a latent, trained on the
 action loss only; the action is read at the last observation token. Context 5 at test time,
-training windows of 10 steps (reference: ``bc_train`` config, baselines.md section 1).
+training windows of 10 steps (reference code: its ``bc_train`` config).
 
 Difference from the reference code, documented: the action head is linear in normalised units
 (the reference squashes it with tanh, which cannot reach actions more than one std from the mean).
@@ -10,13 +10,12 @@ Difference from the reference code, documented: the action head is linear in nor
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
-from torch import nn
 
 from splt_bench.models.gpt import SequenceModelConfig, init_weights
-from splt_bench.models.sequence import Normaliser, StepDecoder, masked_mse
+from splt_bench.models.sequence import NormalisedModel, StepDecoder, masked_mse
 
 
 @dataclass
@@ -28,16 +27,11 @@ class BCConfig(SequenceModelConfig):
         return 2 * max(self.window, self.history)
 
 
-class BC(nn.Module):
+class BC(NormalisedModel):
     def __init__(self, cfg: BCConfig) -> None:
-        super().__init__()
-        self.cfg = cfg
-        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim, ("obs", "act"))
+        super().__init__(cfg, ("obs", "act"))
         self.policy = StepDecoder(cfg, 0, {"action": cfg.act_dim})
         self.apply(init_weights)
-
-    def config_dict(self) -> dict:
-        return asdict(self.cfg)
 
     def loss(self, batch: dict[str, torch.Tensor]) -> tuple[torch.Tensor, dict[str, float]]:
         mask = batch["mask"]

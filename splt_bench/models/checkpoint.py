@@ -22,8 +22,9 @@ import torch
 from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
-from splt_bench.errors import SpltBenchError
-from splt_bench.io import atomic_write, atomic_write_json, read_json
+from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.io import atomic_write, atomic_write_json, read_json
+from splt_bench.models import registry
 
 TRAINING_STATES = "checkpoints"
 # bounds on a checkpoint's config, checked before anything is allocated (configs are untrusted)
@@ -37,27 +38,20 @@ class CheckpointError(SpltBenchError):
     pass
 
 
-def model_kinds() -> dict[str, tuple[type, type]]:
-    """kind -> (model class, config dataclass)."""
-    from splt_bench.models.bc import BC, BCConfig
-    from splt_bench.models.dt import DT, DTConfig
-    from splt_bench.models.iql import IQL, IQLConfig
-    from splt_bench.models.splt import SPLT, SPLTConfig
-    from splt_bench.models.tt import TT, TTConfig
-
-    return {"splt": (SPLT, SPLTConfig), "bc": (BC, BCConfig), "dt": (DT, DTConfig),
-            "tt": (TT, TTConfig), "iql": (IQL, IQLConfig)}
-
-
 def _state(model: torch.nn.Module) -> dict[str, torch.Tensor]:
     return {k: v.detach().contiguous().clone() for k, v in model.state_dict().items()}
+
+
+def config_of(model: torch.nn.Module) -> dict[str, Any]:
+    """A model's config as stored in config.json."""
+    return dataclasses.asdict(model.cfg)
 
 
 def save(out: Path, model: torch.nn.Module, kind: str, extra: dict[str, Any],
          meta: dict[str, Any]) -> None:
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / "model.safetensors", lambda tmp: save_file(_state(model), str(tmp)))
-    atomic_write_json(out / "config.json", {"kind": kind, "model": model.config_dict(), **extra})
+    atomic_write_json(out / "config.json", {"kind": kind, "model": config_of(model), **extra})
     atomic_write_json(out / "train_meta.json", meta)
 
 
@@ -66,11 +60,10 @@ def build(kind: str, model_cfg: dict[str, Any], where: str,
           weights_file: str = "") -> torch.nn.Module:
     """The model of a config, after its bounds and (if given) the weight file's tensor shapes
     have been checked on the meta device, so a hostile config allocates nothing."""
-    kinds = model_kinds()
-    if kind not in kinds:
+    if kind not in registry.KINDS:
         raise CheckpointError(f"{where}: field 'kind' = {kind!r} is not one of "
-                              f"{', '.join(kinds)}")
-    model_cls, cfg_cls = kinds[kind]
+                              f"{', '.join(registry.KINDS)}")
+    model_cls, cfg_cls = registry.KINDS[kind].classes()
     names = {f.name for f in dataclasses.fields(cfg_cls)}
     unknown = sorted(set(model_cfg) - names)
     if unknown:

@@ -1,4 +1,5 @@
-"""Decision Transformer (Chen et al. 2021) as in the SPLT repo (baselines.md section 2).
+"""Decision Transformer (Chen et al. 2021) as in the SPLT reference code
+(avillaflor/SPLT-transformer, its DT baseline).
 
 Three tokens per step, R_t, o_t, a_t, each a Linear embedding of its normalised value, a
 LayerNorm and learned positions (no timestep embedding). The action is read at the token of o_t.
@@ -11,13 +12,13 @@ Difference from the reference code, documented: the action head is linear in nor
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
 from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
-from splt_bench.models.sequence import Normaliser, masked_mse
+from splt_bench.models.sequence import NormalisedModel, masked_mse
 
 
 @dataclass
@@ -29,11 +30,9 @@ class DTConfig(SequenceModelConfig):
         return 3 * max(self.window, self.history)
 
 
-class DT(nn.Module):
+class DT(NormalisedModel):
     def __init__(self, cfg: DTConfig) -> None:
-        super().__init__()
-        self.cfg = cfg
-        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim, ("obs", "act", "return"))
+        super().__init__(cfg, ("obs", "act", "return"))
         e = cfg.n_embd
         self.ret, self.obs, self.act_emb = nn.Linear(1, e), nn.Linear(cfg.obs_dim, e), nn.Linear(
             cfg.act_dim, e)
@@ -42,9 +41,6 @@ class DT(nn.Module):
         self.gpt = GPT(cfg.gpt())
         self.head = nn.Linear(e, cfg.act_dim)
         self.apply(init_weights)
-
-    def config_dict(self) -> dict:
-        return asdict(self.cfg)
 
     def _tokens(self, rtg: torch.Tensor, obs: torch.Tensor, act: torch.Tensor) -> torch.Tensor:
         """(B, K, 1), (B, K, D), (B, K, A) -> (B, 3K, E): R_0, o_0, a_0, R_1, ..."""

@@ -29,7 +29,7 @@ class SequenceModelConfig:
 
     obs_dim: int = 4
     act_dim: int = 1
-    n_layer: int = 4           # the SPLT sizes for every Transformer (baselines.md section 0)
+    n_layer: int = 4           # the SPLT sizes for every Transformer (reference configs)
     n_head: int = 8
     n_embd: int = 128
     dropout: float = 0.1

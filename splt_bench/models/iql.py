@@ -5,29 +5,29 @@ Twin Q and a V network (MLPs), a Gaussian actor with a state-independent log-std
 regression (tau 0.7) on the target twin-Q minimum; Q towards r + gamma (1 - terminated) V(s');
 the actor by advantage-weighted regression with weight min(exp(A / temperature), 100); then a
 soft update (5e-3) of the target Qs. Toy values: 3 hidden layers of 256, temperature 10
-(baselines.md section 4). Single transitions; only crashes (``terminated``) stop bootstrapping,
-where the reference also cut at timeouts.
+(the SPLT reference code's IQL baseline). Single transitions; only crashes (``terminated``)
+stop bootstrapping, where the reference also cut at timeouts.
 """
 
 from __future__ import annotations
 
 import copy
 import itertools
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
-from splt_bench.models.sequence import Normaliser
+from splt_bench.models.sequence import NormalisedModel
 
 
 @dataclass
 class IQLConfig:
     obs_dim: int = 4
     act_dim: int = 1
-    hidden: int = 256
-    layers: int = 3
-    expectile: float = 0.7
+    hidden: int = 256              # units per hidden layer of the Q, V and actor MLPs
+    layers: int = 3                # hidden layers per MLP
+    expectile: float = 0.7         # tau of the expectile regression of V on Q
     temperature: float = 10.0      # alpha in exp((Q - V) / alpha); inverse temperature 0.1
     max_weight: float = 100.0
     gamma: float = 0.99
@@ -48,11 +48,9 @@ def expectile_loss(diff: torch.Tensor, expectile: float) -> torch.Tensor:
     return (weight * diff ** 2).mean()
 
 
-class IQL(nn.Module):
+class IQL(NormalisedModel):
     def __init__(self, cfg: IQLConfig) -> None:
-        super().__init__()
-        self.cfg = cfg
-        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim, ("obs", "act"))
+        super().__init__(cfg, ("obs", "act"))
         sa = cfg.obs_dim + cfg.act_dim
         self.q1, self.q2 = mlp(sa, cfg.hidden, cfg.layers, 1), mlp(sa, cfg.hidden, cfg.layers, 1)
         self.v = mlp(cfg.obs_dim, cfg.hidden, cfg.layers, 1)
@@ -61,9 +59,6 @@ class IQL(nn.Module):
         self.q1_target, self.q2_target = copy.deepcopy(self.q1), copy.deepcopy(self.q2)
         for p in [*self.q1_target.parameters(), *self.q2_target.parameters()]:
             p.requires_grad_(False)
-
-    def config_dict(self) -> dict:
-        return asdict(self.cfg)
 
     def loss(self, batch: dict[str, torch.Tensor]) -> tuple[torch.Tensor, dict[str, float]]:
         cfg = self.cfg

@@ -1,12 +1,5 @@
-"""Training recipes (model size + optimisation) per model kind, and ``fit``, the body of
-``splt-bench train``.
-
-* ``paper``: the reference recipe: 4 layers x 8 heads x 128 per network, AdamW at a constant
-  1e-4, batch 256, about 19.5k updates on the toy data (SPLT: about 10 hours on 2 CPU cores);
-  IQL: AdamW 3e-4 for the same number of updates.
-* ``cpu`` (default): tuned to reach the paper's toy results in minutes on 2 cores: a narrower,
-  shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16.
-"""
+"""``fit``, the body of ``splt-bench train``: a model kind's recipe (see
+:mod:`splt_bench.models.registry`) on a dataset, with the task's model defaults."""
 
 from __future__ import annotations
 
@@ -18,34 +11,17 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench import __version__
+from splt_bench.core.versions import __version__
 from splt_bench.data import load
-from splt_bench.errors import SpltBenchError
-from splt_bench.models.train import TrainConfig, finished_run, train
+from splt_bench.models import registry
+from splt_bench.models.train import finished_run, train
 from splt_bench.tasks.registry import get_spec
-
-_SMALL = dict(n_layer=2, n_head=4, n_embd=64)
-_CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
-RECIPES: dict[str, dict[str, tuple[dict[str, Any], TrainConfig]]] = {
-    "splt": {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU)},
-    "bc": {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU)},
-    "dt": {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU)},
-    "tt": {"paper": ({}, TrainConfig(lr=6e-4, warmup=1000, schedule="cosine")),
-           "cpu": (_SMALL, _CPU)},
-    "iql": {"paper": ({}, TrainConfig(lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))),
-            "cpu": ({}, TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0,
-                                    betas=(0.9, 0.999)))},
-}
 
 
 def model_config(kind: str, task_id: str, obs_dim: int, act_dim: int,
                  overrides: dict[str, Any]):
-    from splt_bench.models.checkpoint import model_kinds
-    from splt_bench.models.splt import TASK_DEFAULTS
-
-    _, cfg_cls = model_kinds()[kind]
-    spec = get_spec(task_id)
-    defaults = TASK_DEFAULTS.get(spec.backend, {}) if kind == "splt" else {}
+    _, cfg_cls = registry.kind(kind).classes()
+    defaults = get_spec(task_id).model_defaults.get(kind, {})
     return cfg_cls(obs_dim=obs_dim, act_dim=act_dim, **{**defaults, **overrides})
 
 
@@ -56,11 +32,7 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
     its metadata with ``already_trained`` (before the windows are built)."""
     from splt_bench.models.checkpoint import build
 
-    if kind not in RECIPES:
-        raise SpltBenchError(f"unknown model '{kind}' (known: {', '.join(RECIPES)})")
-    if recipe not in RECIPES[kind]:
-        raise SpltBenchError(f"unknown recipe '{recipe}' (known: {', '.join(RECIPES[kind])})")
-    overrides, base = RECIPES[kind][recipe]
+    overrides, base = registry.recipe(kind, recipe)
     changes: dict[str, Any] = {"seed": seed}
     if updates is not None:
         changes["updates"] = updates

@@ -49,6 +49,17 @@ class Normaliser(nn.Module):
         return x * getattr(self, f"{name}_std") + getattr(self, f"{name}_mean")
 
 
+class NormalisedModel(nn.Module):
+    """A model's shared head: its config and the :class:`Normaliser` of the statistics it keeps
+    (the first module built, so every kind's parameter initialisation order is unchanged)."""
+
+    def __init__(self, cfg, names: tuple[str, ...] | None = None) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.norm = (Normaliser(cfg.obs_dim, cfg.act_dim) if names is None
+                     else Normaliser(cfg.obs_dim, cfg.act_dim, names))
+
+
 class StepDecoder(nn.Module):
     """A causal stack over (o, a) tokens; with ``n_latent`` > 0 every token also gets the
     latent embedding (SPLT's decoders; BC has none). Heads read chosen tokens."""

@@ -11,7 +11,8 @@ action, normalised by the dataset statistics):
 
 Each latent becomes one embedding added to every token of its decoder. Loss: 5 x action MSE +
 next-observation, reward and value MSEs (normalised units) + beta (KL_w + KL_pi) to the uniform
-prior, in bits. Per-task defaults follow the reference configs (splt-model.md, section 9).
+prior, in bits. Per-task values (the reference configs per task
+family) are the tasks' ``[models.splt]`` tables.
 
 Difference from the reference code (documented): the encoders average over the unpadded tokens
 only; the reference also pools the zero padding past an episode's end.
@@ -19,14 +20,14 @@ only; the reference also pools the zero padding past an episode's end.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
 from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
 from splt_bench.models.latents import kl_to_uniform_bits, sample_straight_through
-from splt_bench.models.sequence import Normaliser, StepDecoder, masked_mse
+from splt_bench.models.sequence import NormalisedModel, StepDecoder, masked_mse
 from splt_bench.models.tokens import StepTokens
 
 
@@ -45,14 +46,6 @@ class SPLTConfig(SequenceModelConfig):
     @property
     def block_size(self) -> int:
         return 2 * max(self.window, self.history + self.horizon)
-
-
-# Reference values per task family (splt-model.md, section 9).
-TASK_DEFAULTS = {
-    "brake_or_go": dict(n_w=2, n_pi=3, beta=1e-3, history=5, horizon=5),
-    "nocrash": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
-    "highway": dict(n_w=3, n_pi=2, beta=1e-2, history=2, horizon=5),
-}
 
 
 class Encoder(nn.Module):
@@ -75,20 +68,15 @@ class Encoder(nn.Module):
         return self.head(pooled).view(-1, self.n, self.c)
 
 
-class SPLT(nn.Module):
+class SPLT(NormalisedModel):
     def __init__(self, cfg: SPLTConfig) -> None:
-        super().__init__()
-        self.cfg = cfg
-        self.norm = Normaliser(cfg.obs_dim, cfg.act_dim)
+        super().__init__(cfg)
         self.world_encoder = Encoder(cfg, cfg.n_w)
         self.policy_encoder = Encoder(cfg, cfg.n_pi)
         self.policy_decoder = StepDecoder(cfg, cfg.n_pi, {"action": cfg.act_dim})
         self.world_decoder = StepDecoder(cfg, cfg.n_w, {"delta": cfg.obs_dim, "reward": 1,
                                                     "value": 1})
         self.apply(init_weights)
-
-    def config_dict(self) -> dict:
-        return asdict(self.cfg)
 
     def loss(self, batch: dict[str, torch.Tensor]) -> tuple[torch.Tensor, dict[str, float]]:
         """Negative ELBOs of both VAEs on a batch of windows (``OfflineDataset.windows`` keys)."""

@@ -10,10 +10,9 @@ resume from the latest one.
 from __future__ import annotations
 
 import json
-import math
 import shutil
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -21,40 +20,11 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from splt_bench.io import read_json
-from splt_bench.models import RUNTIME_ONLY, checkpoint
+from splt_bench.core.io import read_json
+from splt_bench.models import checkpoint
+from splt_bench.models.checkpoint import config_of
+from splt_bench.models.config import RUNTIME_ONLY, TrainConfig
 from splt_bench.models.gpt import param_groups
-
-
-@dataclass
-class TrainConfig:
-    """Optimisation settings; defaults are the reference's (splt-model.md, section 7)."""
-
-    updates: int = 19_500          # toy: n_epochs_ref 5 -> about 5e6 windows at batch 256
-    batch_size: int = 256
-    lr: float = 1e-4
-    weight_decay: float = 0.1
-    betas: tuple[float, float] = (0.9, 0.95)
-    grad_clip: float = 1.0
-    warmup: int = 0                # linear warmup updates
-    schedule: str = "constant"     # "constant" or "cosine" (to min_lr_frac x lr) after warmup
-    min_lr_frac: float = 0.1
-    bf16: bool = False             # bf16 autocast on the CPU
-    seed: int = 0
-    checkpoint_every: int = 500
-    threads: int | None = None     # torch intra-op threads (None: torch's default)
-    extra: dict[str, Any] = field(default_factory=dict)
-
-    def lr_at(self, update: int) -> float:
-        if update < self.warmup:
-            return self.lr * (update + 1) / self.warmup
-        if self.schedule == "constant":
-            return self.lr
-        if self.schedule == "cosine":
-            progress = (update - self.warmup) / max(1, self.updates - self.warmup)
-            floor = self.min_lr_frac * self.lr
-            return floor + (self.lr - floor) * 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
-        raise ValueError(f"schedule = {self.schedule!r} should be 'constant' or 'cosine'")
 
 
 def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
@@ -75,7 +45,7 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
         return None
     done_config = read_json(config_file, "checkpoint config")
     done_meta = read_json(meta_file, "checkpoint metadata")
-    wanted = json.loads(json.dumps({"kind": kind, "model": model.config_dict(),
+    wanted = json.loads(json.dumps({"kind": kind, "model": config_of(model),
                                     "train": {**_resume_identity(cfg), "updates": cfg.updates},
                                     "dataset": meta.get("dataset")}))
     done_train = {k: v for k, v in done_config.get("train", {}).items()
@@ -124,7 +94,7 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
         optimiser.step()
         if hasattr(model, "after_update"):       # e.g. IQL's soft target update
             model.after_update()
-        logs["lr"] = lr
+        logs["lr"] = optimiser.param_groups[0]["lr"]    # the learning rate the step used
         if update % 50 == 0 or update == cfg.updates - 1:
             history.append({"update": update, **logs})
             bar.set_postfix(loss=f"{logs['loss']:.3f}", lr=f"{lr:.1e}")

@@ -1,10 +1,11 @@
-"""Trajectory Transformer (Janner et al. 2021) as used by the SPLT paper (baselines.md section 3).
+"""Trajectory Transformer (Janner et al. 2021) as used by the SPLT paper (its reference
+code's TT baseline configs).
 
 Every dimension of a transition is one token: observation dims, action dims, reward, value
 (toy: 4 + 1 + 1 + 1 = 7 tokens per step), each discretised into 100 per-dimension quantile
 bins (decoded as bin midpoints). A causal GPT predicts the next token with one output head per
 transition dimension; cross-entropy with weight 5 on action tokens. The value is the discounted
-return of s_{t+1} (gamma 0.99). Beam search lives in ``splt_bench.planners.tt_beam``.
+return of s_{t+1} (gamma 0.99). Beam search lives in ``splt_bench.agents.tt_beam``.
 
 Differences from the reference code, documented: no stop token and no attention masking of
 earlier value tokens; the learning rate follows the configured schedule exactly.
@@ -12,7 +13,7 @@ earlier value tokens; the learning rate follows the configured schedule exactly.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 import torch
@@ -85,9 +86,6 @@ class TT(nn.Module):
         weights = torch.ones(d)
         weights[cfg.obs_dim:cfg.obs_dim + cfg.act_dim] = cfg.action_weight
         self.register_buffer("dim_weights", weights)
-
-    def config_dict(self) -> dict:
-        return asdict(self.cfg)
 
     def transitions(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
         """Windows -> joint raw vectors (B, K, transition_dim): obs, action, reward, value."""

@@ -13,7 +13,8 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.agent import BatchAction
+from splt_bench.core.agents import BatchAction
+from splt_bench.core.seeding import Stream, reference_uniforms, stream
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
 V0, HEADWAY, A_MAX, B_COMF, DELTA, S0 = 10.0, 1.5, 1.0, 1.0, 4.0, 2.0
@@ -58,6 +59,7 @@ class IDMPolicy:
         leader's speed and position, so ``autopilot`` without z_p replays its behaviour mix.
         """
         self.t = 0
+        self.col = [task.feature(name) for name in ("ego_x", "ego_v", "lead_x", "lead_v")]
         if self.preset:
             if len(self.z_p) != len(seeds):
                 raise ValueError(f"configured for {len(self.z_p)} episodes, got {len(seeds)}")
@@ -65,13 +67,12 @@ class IDMPolicy:
         if self.fixed_z_p is not None:
             self.z_p = np.full(len(seeds), self.fixed_z_p)
         else:
-            self.z_p = np.array([7.0 * np.random.RandomState(s).random_sample(3)[2]
-                                 for s in seeds])
-        self.eps = np.stack([np.random.default_rng([s, 1]).standard_normal(task.max_steps)
+            self.z_p = np.array([7.0 * reference_uniforms(s, 3)[2] for s in seeds])
+        self.eps = np.stack([stream(s, Stream.BRAKE_OR_GO_ORACLE).standard_normal(task.max_steps)
                              for s in seeds]) if self.noise > 0 else np.zeros((len(seeds), 0))
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
-        acc = idm_acceleration(observations, self.z_p, self.crash_distance)
+        acc = idm_acceleration(observations[:, self.col], self.z_p, self.crash_distance)
         if self.noise > 0:
             acc = np.clip(acc + self.noise * self.eps[:, self.t], -ACTION_CLIP, ACTION_CLIP)
         self.t += 1

@@ -12,14 +12,14 @@ cautious preset to the aggressive one (the reference's table: headway 2.0 -> 0.4
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
-from splt_bench.agent import BatchAction
-from splt_bench.oracles.presets import PresetAutopilot, mix_dataset_policy
-from splt_bench.tasks.highway.observation import SECTORS
-from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
+from splt_bench.core.agents import BatchAction
+from splt_bench.oracles.presets import PresetAutopilot
+from splt_bench.tasks.highway.env import LANE_WIDTH_M
+from splt_bench.tasks.highway.observation import EGO_FEATURES, SECTORS
+from splt_bench.tasks.spec import TaskSpec
 
 #                          cautious, aggressive
 PRESETS = {"headway_s": (2.0, 0.4),
@@ -33,7 +33,6 @@ PRESETS = {"headway_s": (2.0, 0.4),
 DELTA, WHEELBASE = 4.0, 5.0
 K_LATERAL, K_HEADING = 0.08, 0.9      # lane keeping: rad per m of offset, rad per rad
 MAX_HEADING = 0.12                    # rad relative to the lane while changing lanes
-S = {name: 7 + 4 * k for k, name in enumerate(SECTORS)}   # offset of each sector's features
 
 
 def idm(speed, gap, lead_speed, present, p) -> np.ndarray:
@@ -47,12 +46,12 @@ def idm(speed, gap, lead_speed, present, p) -> np.ndarray:
 class AutopilotPolicy(PresetAutopilot):
     PRESETS = PRESETS
 
-    def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
-                 noise: float = 0.0) -> None:
-        super().__init__(spec, aggressiveness, noise)
+    def setup(self, spec: TaskSpec) -> None:
         p = spec.params
         self.max_accel, self.max_steer = p["max_accel"], p["max_steer"]
         self.limit, self.dt = p["speed_limit"], spec.dt
+        names = [*EGO_FEATURES, *(f"{s}.{f}" for s in SECTORS for f in ("present", "gap", "speed"))]
+        self.col = {name: spec.feature(name) for name in names}   # observation index by name
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
         super().reset_batch(task, seeds)
@@ -61,13 +60,15 @@ class AutopilotPolicy(PresetAutopilot):
         self.cooldown = np.zeros(len(seeds))
 
     def _sector(self, o: np.ndarray, name: str):
-        k = S[name]
-        return o[:, k] > 0.5, o[:, k + 1], o[:, k + 3]             # present, gap, speed
+        c = self.col
+        return o[:, c[f"{name}.present"]] > 0.5, o[:, c[f"{name}.gap"]], o[:, c[f"{name}.speed"]]
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         o, p = observations.astype(np.float64), self.p
-        speed, forward, offset, heading = o[:, 0], o[:, 1], o[:, 2], o[:, 3]
-        lane, lanes = o[:, 4], o[:, 5]
+        c = self.col
+        speed, forward = o[:, c["speed"]], o[:, c["forward_speed"]]
+        offset, heading = o[:, c["lateral_offset"]], o[:, c["heading_error"]]
+        lane, lanes = o[:, c["lane_id"]], o[:, c["lanes"]]
         if self.target_lane is None:
             self.target_lane = lane.copy()
         present, gap, lead = self._sector(o, "F")
@@ -78,7 +79,7 @@ class AutopilotPolicy(PresetAutopilot):
         for side, step in (("L", -1), ("R", 1)):
             front_p, front_gap, front_v = self._sector(o, "F" + side)
             back_p, back_gap, back_v = self._sector(o, "B" + side)
-            along = o[:, S[side]] > 0.5
+            along = o[:, c[f"{side}.present"]] > 0.5
             exists = (lane + step >= 0) & (lane + step <= lanes - 1)
             gain = idm(forward, front_gap, front_v, front_p, p) - acc_here
             # the new follower's IDM deceleration behind us (with the cautious preset's s0)
@@ -89,7 +90,7 @@ class AutopilotPolicy(PresetAutopilot):
             self.cooldown = np.where(go, p["lane_change_delay_s"], self.cooldown)
             best_gain = np.where(go, gain, best_gain)
         accel = np.clip(acc_here, -self.max_accel, self.max_accel)
-        target_offset = (self.target_lane - lane) * 4.0                # m, lane width 4
+        target_offset = (self.target_lane - lane) * LANE_WIDTH_M
         error = target_offset - offset
         heading_ref = np.clip(K_LATERAL * error, -MAX_HEADING, MAX_HEADING)
         yaw_rate = K_HEADING * (heading_ref - heading) / self.dt * 0.2
@@ -100,18 +101,8 @@ class AutopilotPolicy(PresetAutopilot):
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 
-def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
-              noise: float = 0.0) -> AutopilotPolicy:
-    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
-    return AutopilotPolicy(spec, aggressiveness, noise)
-
-
-def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
-                   oracle_rngs: Sequence[np.random.Generator],
-                   noise_rngs: Sequence[np.random.Generator]
-                   ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
-    """Aggressiveness ~ U(low, high) per episode, N(0, noise^2) on both action dims."""
-    return mix_dataset_policy(AutopilotPolicy, spec, recipe, oracle_rngs, noise_rngs)
-
-
+# the built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5); the data recipe
+autopilot = AutopilotPolicy
+dataset_policy = AutopilotPolicy.dataset_policy
+# The controller the DT(e) target refers to (the best preset of the data, see the task card).
 EXPERT = {"aggressiveness": 0.5}

@@ -10,14 +10,11 @@ preset (g = 0) to the aggressive one (g = 1).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Any
-
 import numpy as np
 
-from splt_bench.agent import BatchAction
-from splt_bench.oracles.presets import PresetAutopilot, mix_dataset_policy
-from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
+from splt_bench.core.agents import BatchAction
+from splt_bench.oracles.presets import PresetAutopilot
+from splt_bench.tasks.spec import TaskSpec
 
 #                    cautious, aggressive
 PRESETS = {"desired_speed": (7.0, 11.11),   # m/s
@@ -34,17 +31,17 @@ MAX_DECEL = 4.5                             # the ego vType's braking limit in S
 class AutopilotPolicy(PresetAutopilot):
     PRESETS = PRESETS
 
-    def __init__(self, spec: TaskSpec, aggressiveness: float | None = None,
-                 noise: float = 0.0) -> None:
-        super().__init__(spec, aggressiveness, noise)
+    def setup(self, spec: TaskSpec) -> None:
         p = spec.params
         self.max_speed, self.max_steer = p["max_speed"], p["max_steer"]
         self.wheelbase, self.lookahead = p["wheelbase_m"], p["lookahead_m"]
         self.range = p["sensing_range_m"]
+        self.col = [spec.feature(name) for name in ("heading_error", "speed", "leader_gap",
+                                                     "leader_speed", "red_light_distance")]
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         o = observations.astype(np.float64)
-        heading, speed, gap, lead_speed, light = o[:, 0], o[:, 2], o[:, 3], o[:, 4], o[:, 5]
+        heading, speed, gap, lead_speed, light = (o[:, k] for k in self.col)
         p = self.params
         target = p["desired_speed"].copy()
         has_leader = gap < self.range
@@ -68,19 +65,9 @@ class AutopilotPolicy(PresetAutopilot):
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 
-def autopilot(spec: TaskSpec, aggressiveness: float | None = None,
-              noise: float = 0.0) -> AutopilotPolicy:
-    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
-    return AutopilotPolicy(spec, aggressiveness, noise)
-
-
-def dataset_policy(spec: TaskSpec, recipe: DatasetRecipe,
-                   oracle_rngs: Sequence[np.random.Generator],
-                   noise_rngs: Sequence[np.random.Generator]
-                   ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
-    """Aggressiveness ~ U(low, high) per episode, N(0, noise^2) on both action dims."""
-    return mix_dataset_policy(AutopilotPolicy, spec, recipe, oracle_rngs, noise_rngs)
-
+# the built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5); the data recipe
+autopilot = AutopilotPolicy
+dataset_policy = AutopilotPolicy.dataset_policy
 
 # The controller the DT(e) target refers to (the best preset of the data, see the task card).
 EXPERT = {"aggressiveness": 0.5}

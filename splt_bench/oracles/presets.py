@@ -13,6 +13,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from splt_bench.core.seeding import Stream, stream
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
 
@@ -30,6 +31,10 @@ class PresetAutopilot:
             raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
         self.fixed, self.noise = aggressiveness, noise
         self.preset_g: np.ndarray | None = None
+        self.setup(spec)
+
+    def setup(self, spec: TaskSpec) -> None:
+        """The task's constants the autopilot drives with (subclasses)."""
 
     @classmethod
     def preset(cls, g: np.ndarray) -> dict[str, np.ndarray]:
@@ -49,22 +54,23 @@ class PresetAutopilot:
             self.offset += n
         else:
             self.g = np.full(n, 0.5 if self.fixed is None else self.fixed)
-            self.rngs = [np.random.default_rng([s, 3]) for s in seeds]
+            self.rngs = [stream(s, Stream.AUTOPILOT_NOISE) for s in seeds]
         self.params = self.preset(self.g)
+
+    @classmethod
+    def dataset_policy(cls, spec: TaskSpec, recipe: DatasetRecipe,
+                       oracle_rngs: Sequence[np.random.Generator],
+                       noise_rngs: Sequence[np.random.Generator]
+                       ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
+        """Data collection: aggressiveness ~ U(low, high) per episode from its oracle stream,
+        and the recipe's Gaussian action noise from its noise stream."""
+        p = recipe.params
+        g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
+                      for rng in oracle_rngs])
+        policy = cls(spec, noise=p["action_noise"])
+        policy.configure(g, noise_rngs)
+        return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]
 
     def action_noise(self, dims: int) -> np.ndarray:
         """This step's Gaussian noise, one row per episode (from its own stream)."""
         return self.noise * np.stack([r.standard_normal(dims) for r in self.rngs])
-
-
-def mix_dataset_policy(cls: type[PresetAutopilot], spec: TaskSpec, recipe: DatasetRecipe,
-                       oracle_rngs: Sequence[np.random.Generator],
-                       noise_rngs: Sequence[np.random.Generator]
-                       ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
-    """Aggressiveness ~ U(low, high) per episode and the recipe's action noise."""
-    p = recipe.params
-    g = np.array([rng.uniform(p["aggressiveness_low"], p["aggressiveness_high"])
-                  for rng in oracle_rngs])
-    policy = cls(spec, noise=p["action_noise"])
-    policy.configure(g, noise_rngs)
-    return policy, [{"oracle": "autopilot", "aggressiveness": float(x)} for x in g]

@@ -7,20 +7,21 @@ Kept apart from the reference: seeding through Gymnasium's ``reset(seed=...)``, 
 terminated/truncated kept separate, and a stable ``info`` every step.
 
 :class:`BrakeOrGoVec` steps many episodes as arrays; :class:`BrakeOrGoEnv` is the single
-Gymnasium env and runs the same arrays with one slot.
+Gymnasium env (:class:`~splt_bench.tasks.base.TaskEnv`): the same arrays with one slot.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, ClassVar
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-from splt_bench.errors import OptionsError
+from splt_bench.core.errors import OptionsError
+from splt_bench.core.seeding import reference_uniforms, simulator_stream
+from splt_bench.tasks.base import StepBatch, StepEvents, TaskEnv
 from splt_bench.tasks.spec import TaskSpec
-from splt_bench.tasks.vector import StepBatch, StepEvents
 
 OPTION_KEYS = ("ego_speed", "lead_position", "lead_speed", "lead_stops")
 
@@ -43,7 +44,7 @@ def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any]:
     alternate and 100 consecutive seeds hold 50 of each.
     """
     p = spec.params
-    u1, u2 = np.random.RandomState(seed).random_sample(2)
+    u1, u2 = reference_uniforms(seed, 2)
     return {
         "ego_speed": p["ego_speed"],
         "lead_speed": p["lead_speed_low"] + (p["lead_speed_high"] - p["lead_speed_low"]) * u1,
@@ -90,12 +91,9 @@ class BrakeOrGoVec:
 
     def reset(self, seeds: Sequence[int],
               options: Sequence[dict[str, Any] | None] | None = None) -> np.ndarray:
-        return self.reset_from_rngs([np.random.default_rng(s) for s in seeds], options)
-
-    def reset_from_rngs(self, rngs: Sequence[np.random.Generator],
-                        options: Sequence[dict[str, Any] | None] | None = None) -> np.ndarray:
-        if len(rngs) != self.num_envs:
-            raise ValueError(f"expected {self.num_envs} seeds, got {len(rngs)}")
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"expected {self.num_envs} seeds, got {len(seeds)}")
+        rngs = [simulator_stream(s) for s in seeds]
         p = self.spec.params
         # Always three draws per episode, so that an option never shifts the others' draws.
         u = np.array([rng.random(3) for rng in rngs]).reshape(-1, 3)
@@ -159,45 +157,21 @@ class BrakeOrGoVec:
                 "gap": self.lead_x - self.ego_x}
         return StepBatch(self._observation(), reward, terminated, truncated, events, info)
 
+    def describe(self, slot: int) -> dict[str, Any]:
+        """Slot's scenario, for the single env's reset info."""
+        return {"lead_stops": bool(self.lead_stops[slot]), "speed": float(self.ego_v[slot]),
+                "gap": float(self.lead_x[slot] - self.ego_x[slot])}
+
     def close(self) -> None:
         pass
 
 
-class BrakeOrGoEnv(gym.Env):
+class BrakeOrGoEnv(TaskEnv):
     """Single-episode Gymnasium form of :class:`BrakeOrGoVec` (one slot of the same arrays).
 
     ``reset(seed=s, options={...})`` takes any subset of ``ego_speed``, ``lead_position``,
     ``lead_speed`` and ``lead_stops``; the rest is drawn from the seed, so a scenario replays.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
-
-    def __init__(self, spec: TaskSpec | None = None) -> None:
-        from splt_bench.tasks.registry import get_spec
-
-        self.task = spec or get_spec("brake-or-go-v1")
-        self._vec = BrakeOrGoVec(self.task, 1)
-        self.observation_space = self._vec.observation_space
-        self.action_space = self._vec.action_space
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        super().reset(seed=seed)
-        obs = self._vec.reset_from_rngs([self.np_random], [options])
-        return obs[0], self._info(None)
-
-    def step(self, action):
-        if self._vec.done[0]:
-            raise RuntimeError("step() called on a finished episode; call reset() first")
-        batch = self._vec.step(np.asarray(action, np.float64).reshape(1, 1))
-        return (batch.observation[0], float(batch.reward[0]), bool(batch.terminated[0]),
-                bool(batch.truncated[0]), self._info(batch))
-
-    def _info(self, batch: StepBatch | None) -> dict[str, Any]:
-        vec = self._vec
-        return {
-            "crashed": bool(batch.info["crashed"][0]) if batch else False,
-            "lead_stops": bool(vec.lead_stops[0]),
-            "distance_m": float(batch.events.distance_m[0]) if batch else 0.0,
-            "speed": float(vec.ego_v[0]),
-            "gap": float(vec.lead_x[0] - vec.ego_x[0]),
-        }
+    default_task = "brake-or-go-v1"
+    make_vec = BrakeOrGoVec

@@ -6,15 +6,15 @@ SUMO or highway-env.
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
 import gymnasium as gym
 
-from splt_bench.errors import SpecError, UnknownTaskError
-from splt_bench.resources import tasks_dir
+from splt_bench.core.errors import SpecError, UnknownTaskError
+from splt_bench.core.resolve import resolve
+from splt_bench.core.resources import tasks_dir
 from splt_bench.tasks.spec import TaskSpec, load_spec
 
 
@@ -25,7 +25,6 @@ class Backend:
     env: str            # gymnasium.Env class taking (spec)
     vec: str            # VecTask class taking (spec, num_envs)
     eval_options: str   # function (spec, seed) -> reset options of an evaluation seed
-    oracle: str         # oracle module (see splt_bench.oracles)
     has_goal: bool = True            # episodes can end at a goal (route completion 100)
     route_length: str | None = None  # function (spec, seed) -> evaluation route length, m
 
@@ -35,29 +34,20 @@ BACKENDS: dict[str, Backend] = {
         env="splt_bench.tasks.nocrash.vec:NoCrashEnv",
         vec="splt_bench.tasks.nocrash.vec:NoCrashVec",
         eval_options="splt_bench.tasks.nocrash.vec:eval_options",
-        oracle="splt_bench.oracles.nocrash",
         route_length="splt_bench.tasks.nocrash.vec:eval_route_length",
     ),
     "highway": Backend(
         env="splt_bench.tasks.highway.vec:HighwayLeaderboardEnv",
         vec="splt_bench.tasks.highway.vec:HighwayVec",
         eval_options="splt_bench.tasks.highway.vec:eval_options",
-        oracle="splt_bench.oracles.highway",
     ),
     "brake_or_go": Backend(
         env="splt_bench.tasks.brake_or_go:BrakeOrGoEnv",
         vec="splt_bench.tasks.brake_or_go:BrakeOrGoVec",
         eval_options="splt_bench.tasks.brake_or_go:eval_options",
-        oracle="splt_bench.oracles.brake_or_go",
         has_goal=False,
     ),
 }
-
-
-def resolve(target: str) -> Any:
-    module, _, attr = target.partition(":")
-    obj = importlib.import_module(module)
-    return getattr(obj, attr) if attr else obj
 
 
 @cache

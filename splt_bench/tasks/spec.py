@@ -1,4 +1,15 @@
-"""Task specs: versioned TOML files in ``tasks/``, parsed into a frozen :class:`TaskSpec`."""
+"""Task specs: versioned TOML files in ``tasks/``, parsed into a frozen :class:`TaskSpec`.
+
+Besides its dynamics, seeds and dataset recipe, a spec declares its observation's features
+(``[observation] features = [{name, unit}, ...]``, one per dimension: consumers index features by
+name) and per-task model defaults (``[models.<kind>]``). A published v1 spec cannot gain tables
+without changing the sha256 that every manifest and results file records, so a v1 task declares
+them in ``tasks/declared/<id>.toml`` beside it instead; a spec that has the tables itself must not
+also have that file.
+
+The v1 specs' ``scoring_version = "lb1"`` is a leftover label and is not read: how metrics are
+derived is the harness's ``SCORING_VERSION``, recorded in every results file.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from splt_bench.errors import SpecError
+from splt_bench.core.errors import SpecError
 
 _ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v(\d+)$")
 _SEED_KINDS = ("data", "eval", "tune")
@@ -48,6 +59,14 @@ class DatasetRecipe:
 
 
 @dataclass(frozen=True)
+class Feature:
+    """One observation dimension."""
+
+    name: str
+    unit: str
+
+
+@dataclass(frozen=True)
 class TaskSpec:
     id: str
     name: str
@@ -60,12 +79,25 @@ class TaskSpec:
     route_length_m: float
     obs_dim: int
     action_dim: int
-    scoring_version: str
     params: dict[str, Any]
     seeds: dict[str, SeedRange]
     dataset: DatasetRecipe
     path: Path
     sha256: str
+    features: tuple[Feature, ...] = ()
+    model_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
+    declared_inline: bool = False    # the spec itself carries [observation] and [models]
+
+    def features_table(self) -> list[list[str]]:
+        """The features as [name, unit] pairs (manifests, shard metadata)."""
+        return [[f.name, f.unit] for f in self.features]
+
+    def feature(self, name: str) -> int:
+        """The observation index of feature ``name``."""
+        for index, f in enumerate(self.features):
+            if f.name == name:
+                return index
+        raise SpecError(f"{self.path}: the observation has no feature '{name}'")
 
     @property
     def gym_id(self) -> str:
@@ -165,10 +197,58 @@ def load_spec(path: Path) -> TaskSpec:
         route_length_m=_get(raw, "route_length_m", float, path),
         obs_dim=_get(raw, "obs_dim", int, path),
         action_dim=_get(raw, "action_dim", int, path),
-        scoring_version=_get(raw, "scoring_version", str, path),
         params=dict(_get(raw, "params", dict, path)),
         seeds=_seed_ranges(_get(raw, "seeds", dict, path), path),
         dataset=recipe,
         path=path,
         sha256=hashlib.sha256(raw_bytes).hexdigest(),
+        **_declarations(raw, path, task_id, _get(raw, "obs_dim", int, path)),
     )
+
+
+DECLARED = "declared"   # tasks/declared/<id>.toml: what a published spec does not carry
+
+
+def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str, Any]:
+    """The spec's ``[observation]`` and ``[models]`` tables, or its declarations file's."""
+    side = path.parent / DECLARED / f"{task_id}.toml"
+    inline = "observation" in raw or "models" in raw
+    if inline and side.exists():
+        raise SpecError(f"{side}: {path} declares its observation and models itself; remove "
+                        "one of the two")
+    where, table = path, raw
+    if not inline and side.exists():
+        try:
+            where, table = side, tomllib.loads(side.read_text())
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError, OSError) as e:
+            raise SpecError(f"{side}: not valid TOML ({e})") from None
+    features = _features(table.get("observation", {}), where, obs_dim)
+    models = table.get("models", {})
+    if not isinstance(models, dict) or not all(isinstance(v, dict) for v in models.values()):
+        raise SpecError(f"{where}: field 'models' should be tables [models.<kind>]")
+    return {"features": features, "model_defaults": {k: dict(v) for k, v in models.items()},
+            "declared_inline": inline}
+
+
+def _features(table: Any, path: Path, obs_dim: int) -> tuple[Feature, ...]:
+    if not isinstance(table, dict):
+        raise SpecError(f"{path}: field 'observation' should be a table")
+    if not table:
+        return ()
+    items = _get(table, "features", list, path, "observation.")
+    out = []
+    for k, item in enumerate(items):
+        where = f"observation.features[{k}]."
+        if not isinstance(item, dict):
+            raise SpecError(f"{path}: field 'observation.features[{k}]' should be a table "
+                            "{name, unit}")
+        out.append(Feature(_get(item, "name", str, path, where),
+                           _get(item, "unit", str, path, where)))
+    if len(out) != obs_dim:
+        raise SpecError(f"{path}: field 'observation.features' has {len(out)} features for "
+                        f"obs_dim = {obs_dim}")
+    names = [f.name for f in out]
+    if len(set(names)) != len(names):
+        dup = next(n for n in names if names.count(n) > 1)
+        raise SpecError(f"{path}: feature name '{dup}' appears twice in 'observation.features'")
+    return tuple(out)

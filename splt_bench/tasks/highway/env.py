@@ -19,34 +19,22 @@ stretch). Progress is the ego's advance along the road; the goal is the spec's `
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from highway_env.envs.highway_env import HighwayEnv
+from highway_env.road.lane import AbstractLane
 from highway_env.road.road import Road, RoadNetwork
 
+from splt_bench.core.errors import OptionsError
+from splt_bench.tasks.base import StepResult
 from splt_bench.tasks.highway.fast_road import FastRoad
 from splt_bench.tasks.highway.observation import OBS_DIM, ego_frame, sector_observation
 from splt_bench.tasks.spec import TaskSpec
 
 TRAFFIC = "splt_bench.tasks.highway.traffic.StochasticIDMVehicle"
-
-
-@dataclass
-class StepResult:
-    observation: np.ndarray
-    reward: float
-    terminated: bool
-    truncated: bool
-    distance_m: float
-    progress_m: float
-    speed: float
-    collision: bool
-    off_road: bool
-    lane_departure: bool
-    speeding: bool
-    goal: bool
+LANE_WIDTH_M = float(AbstractLane.DEFAULT_WIDTH)   # the lanes of straight_road_network
 
 
 class SectorObservation:
@@ -99,7 +87,11 @@ class TaskHighwayEnv(HighwayEnv):
     def _info(self, obs, action=None) -> dict:
         return {}                       # the task's events come from task_step
 
-    def task_reset(self, seed: int) -> np.ndarray:
+    def task_reset(self, seed: int, options: dict[str, Any] | None = None) -> np.ndarray:
+        """Start the episode of ``seed`` (the scenario is the seed: there are no options)."""
+        if options:
+            raise OptionsError(f"{self.task.id}: unknown reset option '{sorted(options)[0]}' "
+                               "(the scenario is the seed; there are no options)")
         obs, _ = self.reset(seed=seed)
         self.x0 = self.x = float(self.vehicle.position[0])
         self.was_crashed, self.straddle_t, self.speeding_now = False, 0.0, False
@@ -130,5 +122,7 @@ class TaskHighwayEnv(HighwayEnv):
         terminated = bool(ego.crashed or off_road or goal)
         truncated = bool(not terminated and self.time >= self.config["duration"] - 1e-9)
         return StepResult(obs, float(reward), terminated, truncated, distance, progress,
-                          float(ego.speed), collision, off_road, lane_departure, speeding,
-                          bool(goal and not ego.crashed and not off_road))
+                          float(ego.speed), collision,
+                          bool(goal and not ego.crashed and not off_road),
+                          {"off_road": off_road, "lane_departure": lane_departure,
+                           "speeding": speeding})

@@ -24,7 +24,9 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.errors import SpltBenchError
+from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.seeding import Stream, stream
+from splt_bench.tasks.base import StepResult
 from splt_bench.tasks.nocrash.town import Route, Town, load_town
 from splt_bench.tasks.spec import TaskSpec
 
@@ -86,21 +88,6 @@ class _Centreline:
                 h[k] + f * (h[k + 1] - h[k]))
 
 
-@dataclass
-class StepResult:
-    observation: np.ndarray
-    reward: float
-    terminated: bool
-    truncated: bool
-    distance_m: float
-    speed: float
-    collision: bool
-    red_light: bool
-    lane_invasion: bool
-    blocked: bool
-    goal: bool
-
-
 class NoCrashSim:
     def __init__(self, spec: TaskSpec) -> None:
         self.spec, self.p = spec, NoCrashParams.from_spec(spec)
@@ -131,7 +118,7 @@ class NoCrashSim:
             else:
                 sumo.start(["sumo", *args])
                 self.started = True
-            self.rng = np.random.default_rng([seed, 7])
+            self.rng = stream(seed, Stream.NOCRASH_SUMO)
             for i in range(self.p.background_vehicles):
                 self._add_background(f"bg{i}")
             self.n_added = self.p.background_vehicles
@@ -149,6 +136,18 @@ class NoCrashSim:
         self.pose = self.line.pose(self.s)
         self.theta = self.pose[2]
         return self._observe()
+
+    def advance(self) -> bool:
+        """One SUMO step; arrived background vehicles are replaced. True when the ego arrived."""
+        self.sumo.simulationStep()
+        arrived = False
+        for vid in self.sumo.simulation.getArrivedIDList():
+            if vid == EGO:
+                arrived = True
+            else:
+                self._add_background(f"bg{self.n_added}")
+                self.n_added += 1
+        return arrived
 
     def _add_background(self, vid: str) -> None:
         k = int(self.rng.integers(self.town.background_routes))
@@ -185,15 +184,8 @@ class NoCrashSim:
         sumo.vehicle.setSpeed(EGO, (a_speed + 1.0) / 2.0 * p.max_speed)
         light = self._light                       # read by the last observation
         red_ahead = light[0][2] if light and light[0][3] in RED else None
-        sumo.simulationStep()
+        goal = self.advance()
         self.t += 1
-        goal = False
-        for vid in sumo.simulation.getArrivedIDList():
-            if vid == EGO:
-                goal = True
-            else:
-                self._add_background(f"bg{self.n_added}")
-                self.n_added += 1
         blocked = not goal and EGO in sumo.simulation.getStartingTeleportIDList()
         if goal:
             s = self.route.length_m
@@ -221,7 +213,8 @@ class NoCrashSim:
                   - p.event_penalty * event)
         obs = self._observe() if not (goal or blocked) else self._last_obs
         return StepResult(obs, reward, bool(event or goal), bool(blocked or self.t >= self.limit),
-                          ds, self.speed, collision, red, invasion, blocked, goal)
+                          ds, ds, self.speed, collision, goal,
+                          {"red_light": red, "lane_invasion": invasion, "blocked": blocked})
 
     def _observe(self) -> np.ndarray:
         sumo, p = self.sumo, self.p

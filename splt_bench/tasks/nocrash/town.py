@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from splt_bench.errors import SpecError
-from splt_bench.resources import tasks_dir
+from splt_bench.core.errors import SpecError
+from splt_bench.core.resources import tasks_dir
 
 
 @dataclass(frozen=True)

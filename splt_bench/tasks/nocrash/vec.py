@@ -5,7 +5,7 @@ processes in lockstep over pipes (all step commands are sent before any reply is
 workers run in parallel). Workers are kept in a per-process pool and reused by later vecs. A
 worker that raises, dies or does not answer within ``WORKER_TIMEOUT_S`` fails its episode with
 the reason (``StepBatch.failures``) and is replaced by a fresh one. :class:`NoCrashEnv` is the
-single Gymnasium env; it runs its simulation in this process.
+single Gymnasium env (slot 0 of the vector form).
 """
 
 from __future__ import annotations
@@ -22,9 +22,9 @@ from typing import Any, ClassVar
 import gymnasium as gym
 import numpy as np
 
-from splt_bench.errors import OptionsError
+from splt_bench.core.errors import OptionsError
+from splt_bench.tasks.base import StepBatch, StepBuilder, TaskEnv
 from splt_bench.tasks.spec import TaskSpec
-from splt_bench.tasks.vector import StepBatch, StepEvents
 
 WORKER_TIMEOUT_S = 120.0
 INFRACTIONS = ("red_light", "lane_invasion", "blocked")
@@ -176,6 +176,7 @@ class NoCrashVec:
         self.obs = np.zeros((num_envs, spec.obs_dim), np.float32)
         self.route_length = np.zeros(num_envs)
         self.failed: dict[int, str] = {}
+        self.routes: list[int] = []
 
     def _worker(self, slot: int) -> _Worker:
         if self.workers[slot] is None:
@@ -194,7 +195,7 @@ class NoCrashVec:
             raise ValueError(f"reset got {len(seeds)} seeds for {self.num_envs} slots")
         options = list(options) if options is not None else [None] * self.num_envs
         routes = [route_of(self.spec, int(s), o) for s, o in zip(seeds, options, strict=True)]
-        self.failed = {}
+        self.failed, self.routes = {}, routes
         for slot, (seed, route) in enumerate(zip(seeds, routes, strict=True)):
             self._worker(slot).send("reset", self.spec.id, int(seed), route)
         for slot in range(self.num_envs):
@@ -207,11 +208,7 @@ class NoCrashVec:
         return self.obs.copy()
 
     def step(self, actions: np.ndarray) -> StepBatch:
-        n = self.num_envs
-        reward, terminated, truncated = np.zeros(n), np.zeros(n, bool), np.zeros(n, bool)
-        distance, speed = np.zeros(n), np.zeros(n)
-        collisions, goal = np.zeros(n, np.int64), np.zeros(n, bool)
-        infractions = {k: np.zeros(n, np.int64) for k in INFRACTIONS}
+        out = StepBuilder(self.num_envs, INFRACTIONS)
         failures: dict[int, str] = {}
         live = np.flatnonzero(~self.done)
         for slot in live:
@@ -222,21 +219,18 @@ class NoCrashVec:
                 self._fail(slot, f"simulator failed: {reply[1]}", reply[0] == "dead")
                 failures[slot] = self.failed[slot]
                 continue
-            r = reply[1]
-            self.obs[slot], reward[slot] = r.observation, r.reward
-            terminated[slot], truncated[slot] = r.terminated, r.truncated
-            distance[slot], speed[slot] = r.distance_m, r.speed
-            collisions[slot], goal[slot] = int(r.collision), r.goal
-            infractions["red_light"][slot] = int(r.red_light)
-            infractions["lane_invasion"][slot] = int(r.lane_invasion)
-            infractions["blocked"][slot] = int(r.blocked)
-            self.done[slot] = r.terminated or r.truncated
+            self.done[slot] = out.add(slot, reply[1], self.obs)
         for slot, reason in self.failed.items():
             failures.setdefault(slot, reason)
-        events = StepEvents(distance, distance.copy(), speed, collisions, infractions, goal,
-                            route_length_m=self.route_length.copy())
-        return StepBatch(self.obs.copy(), reward, terminated, truncated, events,
+        return out.batch(self.obs, self.route_length.copy(),
                          {"route_length_m": self.route_length.copy()}, failures)
+
+    def describe(self, slot: int) -> dict[str, Any]:
+        """Slot's route, for the single env's reset info."""
+        from splt_bench.tasks.nocrash.town import load_town
+
+        route = load_town(self.spec.params["town"]).routes[self.routes[slot]]
+        return {"route": route.id, "route_length_m": route.length_m}
 
     def close(self) -> None:
         for slot, worker in enumerate(self.workers):
@@ -247,44 +241,12 @@ class NoCrashVec:
             self.workers[slot] = None
 
 
-class NoCrashEnv(gym.Env):
-    """Single-episode Gymnasium form; the simulation runs in this process.
+class NoCrashEnv(TaskEnv):
+    """Single-episode Gymnasium form (its simulation runs in a worker process, as in the vector
+    form). ``reset(seed=s, options={"route": k})``; without a route, route ``s mod 25``."""
 
-    ``reset(seed=s, options={"route": k})``; without a route, route ``s mod 25``.
-    """
-
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
-
-    def __init__(self, spec: TaskSpec | None = None) -> None:
-        from splt_bench.tasks.nocrash.sim import NoCrashSim
-        from splt_bench.tasks.registry import get_spec
-
-        self.task = spec or get_spec("nocrash-train-v1")
-        self.sim = NoCrashSim(self.task)
-        self.observation_space = observation_space(self.task)
-        self.action_space = action_space(self.task)
-        self.finished = True
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        super().reset(seed=seed)
-        if seed is None:
-            seed = int(self.np_random.integers(2**31))
-        obs = self.sim.reset(seed, route_of(self.task, seed, options))
-        self.finished = False
-        return obs, self.sim.info()
-
-    def step(self, action):
-        if self.finished:
-            raise RuntimeError("step() called on a finished episode; call reset() first")
-        r = self.sim.step(np.asarray(action, np.float64).reshape(2))
-        self.finished = r.terminated or r.truncated
-        info = {**self.sim.info(), "distance_m": r.distance_m, "speed": r.speed,
-                "collision": r.collision, "red_light": r.red_light,
-                "lane_invasion": r.lane_invasion, "blocked": r.blocked, "goal": r.goal}
-        return r.observation, r.reward, r.terminated, r.truncated, info
-
-    def close(self) -> None:
-        self.sim.close()
+    default_task = "nocrash-train-v1"
+    make_vec = NoCrashVec
 
 
 if __name__ == "__main__":

@@ -22,11 +22,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
 
-from splt_bench.agent import BatchAction
+from splt_bench.agents.history import StepHistory
+from splt_bench.core.agents import BatchAction
 from splt_bench.models.gpt import KVCache, PrefixKVCache
 from splt_bench.models.tt import TT
 from splt_bench.tasks.spec import TaskSpec
@@ -168,37 +170,36 @@ class TTAgent:
         space = action_space(task.id)
         self.low, self.high, self.max_steps = space.low, space.high, task.max_steps
         self.generator = torch.Generator().manual_seed(int(seeds[0]) if len(seeds) else 0)
-        self.steps: list[list[np.ndarray]] = [[] for _ in seeds]   # raw transitions
-        self.obs: list[np.ndarray | None] = [None for _ in seeds]
-        self.last_action: list[np.ndarray | None] = [None for _ in seeds]
+        self.steps = StepHistory(len(seeds), len(space.low), extras=("reward", "value"))
         self.last_value = np.zeros(len(seeds))
         self.top = float(self.model.discretiser.edges[-1, -1])
 
     def observe_batch(self, rewards: np.ndarray, live: np.ndarray) -> None:
-        for slot in np.flatnonzero(live):
-            value = self.top if self.value_context == "top" else self.last_value[slot]
-            self.steps[slot].append(np.concatenate([self.obs[slot], self.last_action[slot],
-                                                    [rewards[slot], value]]).astype(np.float32))
+        slots = np.flatnonzero(live)
+        values = (np.full(len(self.last_value), self.top) if self.value_context == "top"
+                  else self.last_value)
+        self.steps.add_extra("reward", rewards, slots)
+        self.steps.add_extra("value", values, slots)
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         mc = self.model.cfg
-        n = len(self.steps)
+        n = len(self.steps.obs)
         actions = np.zeros((n, mc.act_dim), np.float32)
         predicted = np.full(n, np.nan)
         slots = np.flatnonzero(live)
-        for t in sorted({len(self.steps[s]) for s in slots}):
-            group = [s for s in slots if len(self.steps[s]) == t]
-            k = min(self.history, t)
-            past = torch.as_tensor(np.stack([np.reshape(self.steps[s][t - k:t],
-                                                        (k, mc.transition_dim))
-                                             for s in group]))
-            now = torch.as_tensor(np.stack([observations[s] for s in group]).astype(np.float32))
+        self.steps.add_observations(observations, slots)
+        # t observations seen (t - 1 transitions done); the context is the last k transitions
+        for t, group, obs, act in self.steps.contexts(slots, self.history + 1):
+            k = obs.shape[1] - 1
+            past = torch.cat([obs[:, :-1], act, torch.as_tensor(
+                self.steps.extras(group, t, k + 1))], dim=2)          # (G, k, transition_dim)
+            now = obs[:, -1]
             tokens = self.model.tokenize(past) if k else torch.zeros(len(group), 0, dtype=int)
             obs_bins = self.model.discretiser.encode(
                 torch.cat([now, torch.zeros(len(group), mc.transition_dim - mc.obs_dim)], 1)
             )[:, :mc.obs_dim] + torch.arange(mc.obs_dim) * mc.n_bins
             context = torch.cat([tokens, obs_bins], dim=1)
-            h = min(self.cfg.horizon, self.max_steps - t)
+            h = min(self.cfg.horizon, self.max_steps - (t - 1))
             bins, value, first_value = beam_plan(self.model, context, h, self.cfg,
                                                  self.generator)
             self.last_value[group] = first_value.numpy()
@@ -206,7 +207,11 @@ class TTAgent:
             raw = self.model.discretiser.decode(bins, dims).numpy()
             actions[group] = np.clip(raw, self.low, self.high)
             predicted[group] = value.numpy()
-        for slot in slots:
-            self.obs[slot] = np.asarray(observations[slot], np.float32)
-            self.last_action[slot] = actions[slot]
+        self.steps.add_actions(actions, slots)
         return BatchAction(actions, predicted)
+
+
+def from_checkpoint(model, meta: dict[str, Any], spec: TaskSpec,
+                    **options: Any) -> tuple[TTAgent, dict[str, Any]]:
+    """The agent of a checkpoint of this kind (its options are the agent's keyword arguments)."""
+    return TTAgent(model, **options), {}

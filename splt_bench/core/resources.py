@@ -14,7 +14,7 @@ def data_dir(name: str) -> Path:
     packaged = Path(str(resources.files("splt_bench"))) / "_specs" / name
     if packaged.is_dir():
         return packaged
-    repo = Path(__file__).resolve().parent.parent / name
+    repo = Path(__file__).resolve().parents[2] / name
     if repo.is_dir():
         return repo
     raise FileNotFoundError(f"splt-bench data folder '{name}' is missing from {packaged} "

@@ -25,17 +25,5 @@ class AgentSpecError(SpltBenchError):
     """An agent spec string that cannot be resolved to an agent."""
 
 
-class AgentError(SpltBenchError):
-    """An agent raised, returned an invalid action or exceeded its time limit."""
-
-
-class SimulatorError(SpltBenchError):
-    """The simulator of one episode died; ``slot`` is its index in the batch."""
-
-    def __init__(self, message: str, slot: int) -> None:
-        super().__init__(message)
-        self.slot = slot
-
-
 class ResultsError(SpltBenchError):
     """A results file that does not validate against the results schema."""

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import torch
 
-from splt_bench.agent import BatchAction
-from splt_bench.planners.history import StepHistory
+from splt_bench.agents.history import StepHistory
+from splt_bench.core.agents import BatchAction
+from splt_bench.data.reference import expert_return
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -56,3 +58,32 @@ class ContextAgent:
         if self.target is not None:
             predicted = np.array([self.rtg[s][-1] if live[s] else np.nan for s in range(n)])
         return BatchAction(actions, predicted)
+
+
+def from_checkpoint(model: torch.nn.Module, meta: dict[str, Any], spec: TaskSpec,
+                    **options: Any) -> tuple[ContextAgent, dict[str, Any]]:
+    """BC and IQL checkpoints: ``history=`` only."""
+    return ContextAgent(model, **options), {}
+
+
+def dt_target(target: Any, meta: dict[str, Any]) -> tuple[float, str]:
+    """(absolute return target, the rule that gave it) for DT's ``target`` option."""
+    best = meta.get("dataset_max_return")
+    if target == "max":
+        return float(best), "max return in the dataset (DT(m))"
+    if target == "expert":
+        return (expert_return(meta.get("dataset") or {}),
+                "expected return of the best data controller (DT(e))")
+    if isinstance(target, int | float) and not isinstance(target, bool) and target > 0:
+        return float(target) * float(best), f"{target} x max return in the dataset (DT(t))"
+    raise ValueError(f"target = {target!r} should be max, expert or a positive fraction of max")
+
+
+def dt_from_checkpoint(model: torch.nn.Module, meta: dict[str, Any], spec: TaskSpec,
+                       target: Any = "max", **options: Any
+                       ) -> tuple[ContextAgent, dict[str, Any]]:
+    """DT checkpoints: ``target=max|expert|<fraction of max>`` and ``history=``. The expert
+    return is the dataset's recorded one (:mod:`splt_bench.data.reference`)."""
+    value, rule = dt_target(target, meta)
+    return (ContextAgent(model, target=value, **options),
+            {"target_return": value, "target_rule": rule})

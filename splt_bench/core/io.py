@@ -67,7 +67,7 @@ def atomic_write_json(path: Path, obj: Any, compact: bool = False) -> None:
 
 
 def read_json(path: Path, what: str = "JSON file") -> Any:
-    from splt_bench.errors import SpltBenchError
+    from splt_bench.core.errors import SpltBenchError
 
     try:
         return json.loads(Path(path).read_text())

@@ -16,15 +16,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import torch
 
-from splt_bench.agent import BatchAction
+from splt_bench.agents.history import StepHistory
+from splt_bench.core.agents import BatchAction
 from splt_bench.models.latents import enumerate_latents, pair_indices
 from splt_bench.models.sequence import StepDecoder
 from splt_bench.models.splt import SPLT
-from splt_bench.planners.history import StepHistory
 from splt_bench.tasks.spec import TaskSpec
 
 AGGREGATIONS = ("min", "max", "mean", "cvar:<alpha>")
@@ -208,3 +209,9 @@ class SPLTAgent:
             actions[group], predicted[group] = a, r.numpy()
         self.steps.add_actions(actions, slots)
         return BatchAction(actions, predicted)
+
+
+def from_checkpoint(model, meta: dict[str, Any], spec: TaskSpec,
+                    **options: Any) -> tuple[SPLTAgent, dict[str, Any]]:
+    """The agent of a checkpoint of this kind (its options are the agent's keyword arguments)."""
+    return SPLTAgent(model, **options), {}

@@ -7,11 +7,13 @@ Forms, tried in this order:
 * a trained checkpoint folder, or the name of a reference checkpoint shipped with the package
   (``splt-toy-reference``), with agent options: ``runs/splt-s0:planner=max``;
 * ``package.module:factory[:key=value...]``: ``factory(**params)`` returns a
-  :class:`~splt_bench.agent.Agent` (called once per episode) or a batched agent.
+  :class:`~splt_bench.core.agents.Agent` (called once per episode) or a batched agent.
 
-Checkpoint and factory agents are user code and untrusted files: by default they run in a worker
-process (:mod:`splt_bench.harness.isolation`). Built-in agents run in the harness's process.
-Every numeric agent parameter with a known meaning is range-checked here (:data:`PARAM_RANGES`).
+This module builds the agent in the calling process. Checkpoint and factory agents are user
+code and untrusted files: the harness builds them in its worker process
+(:func:`splt_bench.harness.isolation.load_agent`, where :func:`is_user_agent`); built-in agents
+run in the harness's process. Every numeric agent parameter with a known meaning is
+range-checked here (:data:`PARAM_RANGES`).
 """
 
 from __future__ import annotations
@@ -25,9 +27,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from splt_bench.agent import PerEpisodeAgents
-from splt_bench.errors import AgentSpecError
-from splt_bench.harness.builtin import BUILTIN_NAMES, builder
+from splt_bench.agents.builtin import BUILTIN_NAMES, builder
+from splt_bench.core.agents import PerEpisodeAgents
+from splt_bench.core.errors import AgentSpecError
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -120,12 +122,27 @@ def _fmt(value: Any) -> str:
     return ",".join(map(str, value)) if isinstance(value, list) else str(value)
 
 
-def load_agent(text: str, spec: TaskSpec, step_timeout: float = 30.0, isolate: bool = True,
-               memory_gb: float | None = None, threads: int = 1) -> LoadedAgent:
-    """Resolve ``text``; user agents run in a worker process unless ``isolate`` is False."""
+def is_user_agent(text: str) -> bool:
+    """Whether ``text`` names user code or files (a checkpoint or a factory), not a built-in."""
+    return text.split(":")[0] not in BUILTIN_NAMES
+
+
+def parse_agent(text: str) -> tuple[str, list[str], dict[str, Any]]:
+    """(head, the other ``:`` parts, checked parameters) of an agent string, or its one-line
+    AgentSpecError (bad parameters, out-of-range values, an unknown form)."""
     head, *rest = text.split(":")
     params = parse_params(rest[1:] if _is_factory(head, rest) else rest, text)
     check_ranges(params, text)
+    if head not in BUILTIN_NAMES and not (_is_checkpoint(head) or _is_factory(head, rest)):
+        raise AgentSpecError(f"unknown agent '{text}': not a built-in "
+                             f"({', '.join(BUILTIN_NAMES)}), a checkpoint folder nor "
+                             "'package.module:factory'")
+    return head, rest, params
+
+
+def load_agent(text: str, spec: TaskSpec) -> LoadedAgent:
+    """Resolve ``text`` into an agent built in this process."""
+    head, rest, params = parse_agent(text)
     if head in BUILTIN_NAMES:
         make = builder(head, spec)
         _check_params(make, params, text)
@@ -134,17 +151,6 @@ def load_agent(text: str, spec: TaskSpec, step_timeout: float = 30.0, isolate: b
         except (TypeError, ValueError) as e:
             raise AgentSpecError(f"agent '{text}': {e}") from None
         return LoadedAgent(agent, text, "builtin", head, params, _label(head, params))
-    if not (_is_checkpoint(head) or _is_factory(head, rest)):
-        raise AgentSpecError(f"unknown agent '{text}': not a built-in "
-                             f"({', '.join(BUILTIN_NAMES)}), a checkpoint folder nor "
-                             "'package.module:factory'")
-    if isolate:
-        from splt_bench.harness.isolation import IsolatedAgent
-
-        agent = IsolatedAgent(text, spec, step_timeout, memory_gb, threads)
-        m = agent.meta
-        return LoadedAgent(agent, text, m["source"], m["name"], m["params"], m["label"],
-                           m["config"], m["dataset"], m["training_seed"])
     if _is_checkpoint(head):
         return _load_checkpoint(text, reference_checkpoint(head) or Path(head), params, spec)
     return _load_factory(text, head, rest[0], params)
@@ -168,7 +174,7 @@ def reference_checkpoint(name: str) -> Path | None:
 
 def _load_checkpoint(text: str, folder: Path, params: dict[str, Any],
                      spec: TaskSpec) -> LoadedAgent:
-    from splt_bench.models.agents import checkpoint_agent
+    from splt_bench.agents.checkpoint import checkpoint_agent
 
     try:
         agent, config, meta = checkpoint_agent(folder, spec, **params)

@@ -6,8 +6,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from splt_bench.agent import BatchAction
-from splt_bench.tasks.registry import backend, resolve
+from splt_bench.core.agents import BatchAction
+from splt_bench.core.seeding import Stream, stream
+from splt_bench.oracles import oracle_of
 from splt_bench.tasks.spec import TaskSpec
 
 
@@ -24,7 +25,7 @@ class RandomAgent:
         self.rngs: list[np.random.Generator] = []
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
-        self.rngs = [np.random.default_rng([s, 2]) for s in seeds]
+        self.rngs = [stream(s, Stream.RANDOM_AGENT) for s in seeds]
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         return BatchAction(np.stack([rng.uniform(self.low, self.high) for rng in self.rngs]))
@@ -54,5 +55,5 @@ BUILTIN_NAMES = ("autopilot", "random", "constant")
 def builder(name: str, spec: TaskSpec):
     """The constructor of built-in agent ``name``: called as ``builder(spec, **params)``."""
     if name == "autopilot":
-        return resolve(backend(spec).oracle).autopilot
+        return oracle_of(spec).autopilot
     return {"random": RandomAgent, "constant": ConstantAgent}[name]

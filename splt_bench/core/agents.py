@@ -11,11 +11,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from splt_bench.tasks.spec import TaskSpec
+if TYPE_CHECKING:   # core imports nothing of splt-bench's at run time
+    from splt_bench.tasks.spec import TaskSpec
 
 
 @runtime_checkable
@@ -76,9 +77,15 @@ def coerce_action(raw: Any, action_dim: int) -> np.ndarray:
     if action.shape != (action_dim,):
         raise BadAction(f"action has shape {action.shape}, expected ({action_dim},)")
     action = action.astype(np.float64)
-    if not np.all(np.isfinite(action)):
-        raise BadAction(f"action is not finite: {action.tolist()}")
+    reason = nonfinite(action)
+    if reason:
+        raise BadAction(reason)
     return action
+
+
+def nonfinite(action: np.ndarray) -> str | None:
+    """What is wrong with a float action that has a NaN or an infinity, else None."""
+    return None if np.all(np.isfinite(action)) else f"action is not finite: {action.tolist()}"
 
 
 def split_output(out: Any) -> tuple[Any, float]:

@@ -1,0 +1,91 @@
+"""Dataset reference scores: the expert return (DT(e)'s target), kept with the dataset.
+
+As Minari keeps ``ref_max_score`` with a dataset: the mean return of the best controller of
+the data (the task oracle's ``EXPERT`` preset, as the paper defines DT(e)'s target) on the first
+``EXPERT_EPISODES`` tuning seeds of the *dataset's* task, measured once. A dataset of a task
+version that declares its observation in its spec (v2 on) carries it in its manifest
+(``reference``); the v1 datasets keep it in ``reference.json`` beside the manifest (published
+manifests never change their bytes). Evaluation seeds are never used.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from splt_bench.core.errors import DatasetError
+from splt_bench.core.io import atomic_write_json, read_json, sha256_file
+from splt_bench.core.resources import datasets_dir
+from splt_bench.oracles import expert, expert_label
+from splt_bench.rollout import run_episodes
+from splt_bench.tasks.registry import eval_options, get_spec
+from splt_bench.tasks.spec import TaskSpec
+
+REFERENCE = "reference.json"
+EXPERT_EPISODES = 100
+
+
+def measure(spec: TaskSpec, episodes: int = EXPERT_EPISODES) -> dict[str, Any]:
+    """The expert's mean return on the first ``episodes`` tuning seeds of ``spec``."""
+    if "tune" not in spec.seeds or len(spec.seeds["tune"]) < episodes:
+        raise DatasetError(f"{spec.path}: no 'seeds.tune' range of {episodes} seeds to measure "
+                           "the expert return on")
+    start = spec.seeds["tune"].start
+    seeds = list(range(start, start + episodes))
+    records = run_episodes(spec, expert(spec), seeds, [eval_options(spec, s) for s in seeds])
+    failed = [r for r in records if r.failure is not None]
+    if failed:
+        raise DatasetError(f"{spec.id}: the expert failed on tuning seed {failed[0].seed} "
+                           f"({failed[0].failure.reason})")
+    return {"expert_return": float(np.asarray([r.ret for r in records], np.float64).mean()),
+            "expert": expert_label(spec), "task_id": spec.id, "task_sha256": spec.sha256,
+            "seeds": [start, start + episodes]}
+
+
+def write(folder: Path, dataset_id: str, manifest_sha256: str, task_id: str) -> dict[str, Any]:
+    """Measure the expert return of a dataset's task and write ``folder/reference.json``."""
+    reference = {"dataset_id": dataset_id, "manifest_sha256": manifest_sha256,
+                 **measure(get_spec(task_id))}
+    atomic_write_json(Path(folder) / REFERENCE, reference)
+    return reference
+
+
+def _recorded(folder: Path, manifest_sha256: Any) -> tuple[Path, Any] | None:
+    """(file, reference) recorded for the dataset of that manifest in ``folder``, if any."""
+    manifest = folder / "manifest.json"
+    if manifest.is_file() and sha256_file(manifest) == manifest_sha256:
+        m = read_json(manifest, "dataset manifest")
+        if isinstance(m, dict) and "reference" in m:
+            return manifest, m["reference"]
+    sidecar = folder / REFERENCE
+    if sidecar.is_file():
+        ref = read_json(sidecar, "dataset reference")
+        if isinstance(ref, dict) and ref.get("manifest_sha256") == manifest_sha256:
+            return sidecar, ref
+    return None
+
+
+def expert_return(dataset: dict[str, Any]) -> float:
+    """The recorded expert return of a dataset (``{"id", "manifest_sha256", "path"?}``, as a
+    checkpoint's train_meta.json names it): recorded in the published ``datasets/<id>/``, else in
+    the dataset's own folder: its manifest's ``reference``, else its ``reference.json``, for
+    the manifest of that sha256 only."""
+    folders = [datasets_dir() / str(dataset.get("id"))]
+    if dataset.get("path"):
+        folders.append(Path(dataset["path"]))
+    for folder in folders:
+        found = _recorded(folder, dataset.get("manifest_sha256"))
+        if found is None:
+            continue
+        path, ref = found
+        value = ref.get("expert_return")
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(
+                value):
+            raise DatasetError(f"{path}: field 'expert_return' = {value!r} is not a number")
+        return float(value)
+    sha = str(dataset.get("manifest_sha256"))[:12]
+    raise DatasetError(f"dataset {dataset.get('id')} (manifest {sha}) has no recorded expert "
+                       "return; run `splt-bench reference DATASET_FOLDER`")

@@ -1,0 +1,41 @@
+"""Training settings shared by every model kind (the model's own config is its module's)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+# training settings that do not change the weights: ignored by resume checks and run grouping
+RUNTIME_ONLY = ("checkpoint_every", "threads")
+
+
+@dataclass
+class TrainConfig:
+    """Optimisation settings; defaults are the reference code's."""
+
+    updates: int = 19_500          # toy: n_epochs_ref 5 -> about 5e6 windows at batch 256
+    batch_size: int = 256
+    lr: float = 1e-4
+    weight_decay: float = 0.1
+    betas: tuple[float, float] = (0.9, 0.95)
+    grad_clip: float = 1.0
+    warmup: int = 0                # linear warmup updates
+    schedule: str = "constant"     # "constant" or "cosine" (to min_lr_frac x lr) after warmup
+    min_lr_frac: float = 0.1
+    bf16: bool = False             # bf16 autocast on the CPU
+    seed: int = 0
+    checkpoint_every: int = 500
+    threads: int | None = None     # torch intra-op threads (None: torch's default)
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def lr_at(self, update: int) -> float:
+        if update < self.warmup:
+            return self.lr * (update + 1) / self.warmup
+        if self.schedule == "constant":
+            return self.lr
+        if self.schedule == "cosine":
+            progress = (update - self.warmup) / max(1, self.updates - self.warmup)
+            floor = self.min_lr_frac * self.lr
+            return floor + (self.lr - floor) * 0.5 * (1 + math.cos(math.pi * min(1.0, progress)))
+        raise ValueError(f"schedule = {self.schedule!r} should be 'constant' or 'cosine'")

@@ -1,0 +1,76 @@
+"""THE model registry: every model kind's network, config, training recipes and agent.
+
+A kind's config dataclass holds the paper's values as defaults; a task adjusts them with its
+``[models.<kind>]`` table (:attr:`~splt_bench.tasks.spec.TaskSpec.model_defaults`), and a recipe
+with its own overrides. ``agent`` names the builder (``module:function``, in
+:mod:`splt_bench.agents`) that turns a loaded checkpoint of the kind into a batched agent; it is a
+name, not an import, because agents sit above models in the pipeline.
+
+Recipes:
+
+* ``paper``: the reference recipe: 4 layers x 8 heads x 128 per network, AdamW at a constant
+  1e-4, batch 256, about 19.5k updates on the toy data (SPLT: about 10 hours on 2 CPU cores);
+  IQL: AdamW 3e-4 for the same number of updates.
+* ``cpu`` (default): tuned to reach the paper's toy results in minutes on 2 cores: a narrower,
+  shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.resolve import resolve
+from splt_bench.models.config import TrainConfig
+
+Recipe = tuple[dict[str, Any], TrainConfig]   # (model config overrides, optimisation)
+
+
+@dataclass(frozen=True)
+class ModelKind:
+    model: str                   # "module:Class" of the nn.Module, built from its config
+    config: str                  # "module:Class" of its config dataclass
+    agent: str                   # "module:function" (model, meta, spec, **options) -> agent
+    recipes: dict[str, Recipe]
+
+    def classes(self) -> tuple[type, type]:
+        """(model class, config class)."""
+        return resolve(self.model), resolve(self.config)
+
+
+_SMALL = dict(n_layer=2, n_head=4, n_embd=64)
+_CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
+_SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU)}
+_POLICY_AGENT = "splt_bench.agents.policy:from_checkpoint"
+
+KINDS: dict[str, ModelKind] = {
+    "splt": ModelKind("splt_bench.models.splt:SPLT", "splt_bench.models.splt:SPLTConfig",
+                      "splt_bench.agents.splt_search:from_checkpoint", _SEQUENCE),
+    "bc": ModelKind("splt_bench.models.bc:BC", "splt_bench.models.bc:BCConfig",
+                    _POLICY_AGENT, _SEQUENCE),
+    "dt": ModelKind("splt_bench.models.dt:DT", "splt_bench.models.dt:DTConfig",
+                    "splt_bench.agents.policy:dt_from_checkpoint", _SEQUENCE),
+    "tt": ModelKind("splt_bench.models.tt:TT", "splt_bench.models.tt:TTConfig",
+                    "splt_bench.agents.tt_beam:from_checkpoint",
+                    {"paper": ({}, TrainConfig(lr=6e-4, warmup=1000, schedule="cosine")),
+                     "cpu": (_SMALL, _CPU)}),
+    "iql": ModelKind("splt_bench.models.iql:IQL", "splt_bench.models.iql:IQLConfig",
+                     _POLICY_AGENT,
+                     {"paper": ({}, TrainConfig(lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))),
+                      "cpu": ({}, TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0,
+                                              betas=(0.9, 0.999)))}),
+}
+
+
+def kind(name: str) -> ModelKind:
+    if name not in KINDS:
+        raise SpltBenchError(f"unknown model '{name}' (known: {', '.join(KINDS)})")
+    return KINDS[name]
+
+
+def recipe(name: str, recipe_name: str) -> Recipe:
+    recipes = kind(name).recipes
+    if recipe_name not in recipes:
+        raise SpltBenchError(f"unknown recipe '{recipe_name}' (known: {', '.join(recipes)})")
+    return recipes[recipe_name]

@@ -1,1 +1,0 @@
-"""Test-time planners that turn trained models into agents."""

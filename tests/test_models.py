@@ -1,0 +1,89 @@
+"""One contract, run over every registered model kind: a few updates train, a checkpoint round
+trips, the agent acts inside the action space, and a resumed run equals an uninterrupted one."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from splt_bench.agents.checkpoint import checkpoint_agent
+from splt_bench.data import load
+from splt_bench.data.reference import write
+from splt_bench.models import checkpoint, registry
+from splt_bench.models.config import TrainConfig
+from splt_bench.models.recipes import model_config
+from splt_bench.models.train import train
+from splt_bench.rollout import run_episodes
+
+TINY = {"bc": dict(n_layer=1, n_head=2, n_embd=32), "dt": dict(n_layer=1, n_head=2, n_embd=32),
+        "iql": dict(hidden=32, layers=2), "splt": dict(n_layer=1, n_head=2, n_embd=32),
+        "tt": dict(n_layer=1, n_head=2, n_embd=32, n_bins=20)}
+CFG = TrainConfig(updates=12, batch_size=32, lr=1e-3, warmup=2, checkpoint_every=4)
+
+
+class Interrupt(Exception):
+    pass
+
+
+def test_every_registered_kind_is_covered():
+    assert set(TINY) == set(registry.KINDS)
+
+
+def tiny(kind, dataset):
+    torch.manual_seed(0)
+    cfg = model_config(kind, dataset.task_id, 4, 1, TINY[kind])
+    model = checkpoint.build(kind, dataclasses.asdict(cfg), kind)
+    windows = dataset.windows(cfg.window, cfg.gamma)
+    if kind == "tt":
+        model.fit_discretiser(windows)
+    else:
+        model.norm.set(dataset.stats(cfg.gamma))
+    return model, windows
+
+
+def meta_of(dataset, path):
+    return {"task_id": dataset.task_id, "training_seed": 0, "dataset_max_return": 90.0,
+            "dataset": {"id": dataset.dataset_id, "manifest_sha256": dataset.sha256,
+                        "path": str(path)}}
+
+
+@pytest.mark.parametrize("kind", sorted(TINY))
+def test_model_contract(kind, small_dataset, toy_spec, tmp_path, monkeypatch):
+    dataset = load(small_dataset)
+    write(small_dataset, dataset.dataset_id, dataset.sha256, dataset.task_id)
+    meta = meta_of(dataset, small_dataset)
+    # a few updates, saved and loaded back
+    model, windows = tiny(kind, dataset)
+    done = train(model, kind, windows, CFG, tmp_path / "full", meta, progress=False)
+    assert all(np.isfinite(h["loss"]) for h in done["loss_history"])
+    loaded, config, saved_meta = checkpoint.load(tmp_path / "full")
+    assert config["kind"] == kind and config["model"] == dataclasses.asdict(model.cfg)
+    assert saved_meta["dataset"] == meta["dataset"]
+    for (name, x), (_, y) in zip(model.state_dict().items(), loaded.state_dict().items(),
+                                 strict=True):
+        torch.testing.assert_close(x, y, msg=name)
+    # the registered agent acts inside the action space, on every episode
+    agent, _, _ = checkpoint_agent(tmp_path / "full", toy_spec)
+    records = run_episodes(toy_spec, agent, [0, 1, 2])
+    assert all(r.failure is None and r.clipped_actions == 0 and r.length > 0 for r in records)
+    # interrupted after update 9 (last training state: step 8), resumed: the same weights
+    model, windows = tiny(kind, dataset)
+    real_loss, calls = model.loss, []
+
+    def flaky(batch):
+        calls.append(1)
+        if len(calls) == 10:
+            raise Interrupt
+        return real_loss(batch)
+
+    monkeypatch.setattr(model, "loss", flaky)
+    with pytest.raises(Interrupt):
+        train(model, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
+    assert checkpoint.latest_training_state(tmp_path / "resumed").name == "step-0000008"
+    model, windows = tiny(kind, dataset)
+    train(model, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
+    resumed, _, _ = checkpoint.load(tmp_path / "resumed")
+    for (name, x), (_, y) in zip(loaded.state_dict().items(), resumed.state_dict().items(),
+                                 strict=True):
+        torch.testing.assert_close(x, y, msg=name)
