@@ -327,10 +327,8 @@ def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndar
         b.lose(slot)
     for slot, reason in out.failures.items():
         b.fail(slot, reason, t)
-    for slot in np.flatnonzero(b.live):
-        reason = nonfinite(out.actions[slot])
-        if reason:
-            b.fail(slot, f"agent returned a bad action: {reason}", t)
+    for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(out.actions), axis=1)):
+        b.fail(slot, f"agent returned a bad action: {nonfinite(out.actions[slot])}", t)
     if t == 0 and out.predicted_return is not None:
         p = out.predicted_return
         for slot in np.flatnonzero(b.live & np.isinf(p)):
