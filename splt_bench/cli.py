@@ -61,11 +61,31 @@ def tasks() -> None:
     """List the registered tasks."""
     from splt_bench.tasks import list_tasks
 
-    table = Table("task id", "version", "gymnasium id", "obs", "action", "eval seeds", "tags")
+    table = Table("task id", "version", "gymnasium id", "obs", "action", "eval seeds",
+                  "dial (default)", "tags")
     for spec in list_tasks():
+        dial = f"{spec.dial.name} ({spec.dial.default:g})" if spec.dial else "-"
         table.add_row(spec.id, str(spec.version), spec.gym_id, str(spec.obs_dim),
-                      str(spec.action_dim), str(spec.eval_seeds), ", ".join(spec.tags))
+                      str(spec.action_dim), str(spec.eval_seeds), dial, ", ".join(spec.tags))
     out.print(table)
+
+
+TaskOptions = Annotated[list[str] | None, typer.Option(
+    help="NAME=VALUE: the task's stochasticity dial in [0, 1] (see `splt-bench tasks`)")]
+
+
+def parse_task_options(items: list[str] | None) -> dict[str, float]:
+    """``--task-option NAME=VALUE`` items as a dict (range-checked by the task)."""
+    options: dict[str, float] = {}
+    for item in items or []:
+        name, eq, value = item.partition("=")
+        try:
+            options[name] = float(value)
+        except ValueError:
+            raise SpltBenchError(f"--task-option {item!r} should be NAME=NUMBER") from None
+        if not eq or not name:
+            raise SpltBenchError(f"--task-option {item!r} should be NAME=NUMBER")
+    return options
 
 
 @app.command()
@@ -80,6 +100,7 @@ def generate(
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
     reference: Annotated[bool, typer.Option(help="then record the expert return on the task's "
                                                  "tuning seeds (reference.json)")] = True,
+    task_option: TaskOptions = None,
 ) -> None:
     """Generate (or resume) a versioned dataset with the task's oracle recipe."""
     from splt_bench.data.generate import generate as run
@@ -90,7 +111,8 @@ def generate(
     if not 0 <= seed < 2**31:
         raise SpltBenchError(f"--seed = {seed} should be in [0, 2**31)")
 
-    manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress)
+    manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress,
+                   parse_task_options(task_option))
     _print_manifest(out_dir, manifest)
     if reference:
         _reference(out_dir)
@@ -175,6 +197,7 @@ def score(
                                                            "(runs of one agent aggregate)")]
     = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+    task_option: TaskOptions = None,
 ) -> None:
     """Score an agent on a task's evaluation seeds."""
     from splt_bench.harness.score import provenance
@@ -184,7 +207,8 @@ def score(
         raise SpltBenchError(f"--agent-memory-gb = {agent_memory_gb} should be in [0.5, 4096]")
     overrides = provenance(label, dataset, training_seed)
     results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
-                  progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb)
+                  progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb,
+                  task_options=parse_task_options(task_option))
     print_summary(results)
     if out_file is not None:
         out.print(f"results written to {out_file}")
@@ -288,6 +312,29 @@ def train(
         return
     out.print(f"{model} trained for {meta['updates']} updates ({meta['train_wall_s_this_run']} s"
               f" this run); final loss {logs['loss']:.4f}; checkpoint in {out_dir}")
+
+
+@app.command("sweep-dial")
+@_errors
+def sweep_dial(
+    agents: Annotated[list[str], typer.Argument(help="agents, as for score (several training "
+                                                     "seeds of one model aggregate)")],
+    task: Annotated[str, typer.Option(help="task id")] = "brake-or-go-v1",
+    values: Annotated[str, typer.Option(help="dial values in [0, 1]")] = "0,0.25,0.5,0.75,1",
+    episodes: Annotated[int, typer.Option(help="evaluation episodes per point")] = 100,
+    out_dir: Annotated[Path, typer.Option("--out", help="folder for results, table and plot")]
+    = Path("dial-sweep"),
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+) -> None:
+    """Score agents at each value of the task's stochasticity dial; plot success and
+    collisions/km against it."""
+    from splt_bench.harness.sweep import parse_values
+    from splt_bench.harness.sweep import sweep_dial as run
+
+    _positive("--episodes", episodes)
+    report = run(task, agents, parse_values(values), out_dir, episodes, progress)
+    out.print((out_dir / "dial-sweep.md").read_text(), highlight=False)
+    out.print(f"{len(report['points'])} points; results, dial-sweep.md/json/png in {out_dir}")
 
 
 @tune_app.command("dt-target")

@@ -268,7 +268,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                options: list[dict[str, Any] | None], record: bool,
                on_done: Callable[[int], None]) -> tuple[dict[int, EpisodeRecord], set[int]]:
     n = len(seeds)
-    vec = make_vec(spec.id, n)
+    vec = make_vec(spec, n)
     try:
         obs = vec.reset(seeds, options)
         low = vec.action_space.low.astype(np.float64)

@@ -29,6 +29,7 @@ from splt_bench.data import reference, schema
 from splt_bench.oracles import oracle_of
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import get_spec, max_envs
+from splt_bench.tasks.spec import TaskSpec
 
 GENERATOR_VERSION = "1"
 
@@ -39,11 +40,20 @@ class GenerateConfig:
     steps: int
     seed: int
     episodes_per_shard: int
+    task_options: tuple[tuple[str, float], ...] = ()   # the dial, where not at its default
+
+    def spec(self) -> TaskSpec:
+        return get_spec(self.task_id).with_options(dict(self.task_options))
 
     def identity(self) -> dict[str, Any]:
-        """Everything that determines the bytes (worker count and progress bars do not)."""
-        spec = get_spec(self.task_id)
-        return {**asdict(self), "task_sha256": spec.sha256, "format_version":
+        """Everything that determines the bytes (worker count and progress bars do not). Task
+        options appear only when set, so a default-dial dataset is the published one."""
+        spec = self.spec()
+        fields = asdict(self)
+        fields["task_options"] = dict(self.task_options)
+        if not self.task_options:
+            del fields["task_options"]
+        return {**fields, "task_sha256": spec.sha256, "format_version":
                 schema.FORMAT_VERSION, "generator_version": GENERATOR_VERSION,
                 "recipe": {"name": spec.dataset.name, "version": spec.dataset.version,
                            "oracle": spec.dataset.oracle, **spec.dataset.params}}
@@ -63,7 +73,7 @@ def episode_reset_seed(task_id: str, reset_word: int) -> int:
 def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = None
                    ) -> tuple[list[EpisodeRecord], list[dict[str, Any]]]:
     """Run the episodes of shard ``index`` (all of them; the caller may cut the last shard)."""
-    spec = get_spec(config.task_id)
+    spec = config.spec()
     ids = range(index * config.episodes_per_shard, (index + 1) * config.episodes_per_shard)
     streams = [episode_streams(config.seed, i) for i in ids]
     seeds = [episode_reset_seed(spec.id, word) for word, _, _ in streams]
@@ -116,7 +126,7 @@ def _episode_rows(records: list[EpisodeRecord], params: list[dict[str, Any]], in
 
 def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[EpisodeRecord],
                  params: list[dict[str, Any]]) -> dict[str, Any]:
-    spec = get_spec(config.task_id)
+    spec = config.spec()
     first_id = index * config.episodes_per_shard
     meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec.id),
             "shard": index, "base_seed": config.seed, "generator_version": GENERATOR_VERSION,
@@ -137,7 +147,7 @@ def _worker(args: tuple[GenerateConfig, int]):
 
 
 def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
-    if max_envs(get_spec(config.task_id)) is not None:
+    if max_envs(config.spec()) is not None:
         # a process-backed vec runs `workers` episodes at once in its own worker processes
         for index in todo:
             yield index, generate_shard(config, index, max(1, workers))
@@ -180,15 +190,17 @@ def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, An
 
 
 def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
-             episodes_per_shard: int | None = None, progress: bool = True) -> dict[str, Any]:
+             episodes_per_shard: int | None = None, progress: bool = True,
+             task_options: dict[str, float] | None = None) -> dict[str, Any]:
     """Generate (or resume, or verify) a dataset; returns its manifest."""
     from splt_bench.data.reader import load
 
-    spec = get_spec(task_id)
+    spec = get_spec(task_id).with_options(task_options)
     if steps < 1:
         raise DatasetError(f"--steps = {steps} should be >= 1")
     config = GenerateConfig(task_id, steps, seed,
-                            episodes_per_shard or spec.dataset.episodes_per_shard)
+                            episodes_per_shard or spec.dataset.episodes_per_shard,
+                            tuple(sorted(spec.options.items())))
     identity = config.identity()
     out = Path(out)
     if (out / schema.MANIFEST).exists():
@@ -244,7 +256,7 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
             shards: list[dict[str, Any]]) -> dict[str, Any]:
     from splt_bench.data.reader import compute_stats, load
 
-    spec = get_spec(config.task_id)
+    spec = config.spec()
     rows = [row for shard in shards for row in shard["episode_rows"]]
     episodes = schema.rows_table(rows)
     atomic_write(out / schema.EPISODES, lambda tmp: schema.write_table(episodes, tmp))
@@ -263,7 +275,8 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
         "episode_seeds": [row["seed"] for row in rows],
         "libraries": library_versions(),
         "command": " ".join(["splt-bench", "generate", spec.id, "--steps", str(config.steps),
-                             "--seed", str(config.seed)]),
+                             "--seed", str(config.seed), *(
+                                 f"--task-option {k}={v:g}" for k, v in config.task_options)]),
     }
     if spec.declared_inline:            # new task versions: the manifest carries them
         manifest["task"]["observation_features"] = spec.features_table()

@@ -176,7 +176,8 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
             raise ResultsError(f"{path}: an interrupted run (complete: false); score it again")
         task = results["task"]["id"]          # checked against the registry by load_results
         key = group_key(results)
-        row = groups[task].setdefault(key, Row(results["agent"]["label"], key, []))
+        options = "".join(f" @ {k}={v:g}" for k, v in sorted(results["task_options"].items()))
+        row = groups[task].setdefault(key, Row(results["agent"]["label"] + options, key, []))
         if results["training_seed"] in row.seeds:
             other = row.paths[row.seeds.index(results["training_seed"])]
             raise ResultsError(f"{path}: same run as {other} (agent '{row.label}', training "

@@ -95,7 +95,7 @@ def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: s
         "schema_version": SCHEMA_VERSION,
         "splt_bench_version": __version__,
         "task": {"id": spec.id, "version": spec.version, "sha256": spec.sha256},
-        "task_options": {},
+        "task_options": dict(spec.options),
         "agent": {"spec": loaded.spec, "source": loaded.source, "name": loaded.name,
                   "params": loaded.params, "label": overrides.get("label", loaded.label),
                   "label_source": "user" if "label" in overrides else "splt-bench",
@@ -118,10 +118,12 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
           seed_slice: str | None = None, out: Path | None = None, batch_size: int = 256,
           step_timeout: float = 30.0, progress: bool = True, split: str = "eval",
           isolate: bool = True, overrides: dict[str, Any] | None = None,
-          memory_gb: float | None = None) -> dict[str, Any]:
-    """Score an agent; returns the results dict (also written to ``out`` when given)."""
+          memory_gb: float | None = None, task_options: dict[str, Any] | None = None
+          ) -> dict[str, Any]:
+    """Score an agent; returns the results dict (also written to ``out`` when given).
+    ``task_options`` set the task's dial (recorded in the results; default values are not)."""
     check_run_options(step_timeout, batch_size)
-    spec = get_spec(task_id)
+    spec = get_spec(task_id).with_options(task_options)
     seeds = eval_seeds(spec, episodes, seed_slice, split)
     loaded = agent if isinstance(agent, LoadedAgent) else load_agent(
         agent, spec, step_timeout, isolate, memory_gb)

@@ -12,6 +12,7 @@ Gymnasium env (:class:`~splt_bench.tasks.base.TaskEnv`): the same arrays with on
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -36,12 +37,25 @@ def action_space(spec: TaskSpec) -> gym.spaces.Box:
     return gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
 
 
+def braking_probability(spec: TaskSpec) -> float:
+    """The task's dial where it declares one, else its spec's ``stop_probability``."""
+    return spec.dial_value if spec.dial is not None else spec.params["stop_probability"]
+
+
+def brakes(seed: int, p: float) -> bool:
+    """Whether the leader of evaluation seed ``seed`` brakes, for braking probability ``p``: a
+    low-discrepancy rule, so every run of consecutive seeds holds the share (at p = 0.5 exactly
+    the even seeds, the reference protocol; at 0 none, at 1 all)."""
+    return math.floor((seed + 1) * p + 1 - p) - math.floor(seed * p + 1 - p) == 1
+
+
 def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any]:
     """The scenario of evaluation seed ``seed``: reference test episode ``seed``.
 
     The reference seeds numpy's legacy generator with the test index, draws the leader's speed and
     position from it, and makes the leader stop in even-numbered test episodes, so stop and go
-    alternate and 100 consecutive seeds hold 50 of each.
+    alternate and 100 consecutive seeds hold 50 of each; with the dial set to another braking
+    probability, :func:`brakes` keeps that share in every run of seeds.
     """
     p = spec.params
     u1, u2 = reference_uniforms(seed, 2)
@@ -50,7 +64,7 @@ def eval_options(spec: TaskSpec, seed: int) -> dict[str, Any]:
         "lead_speed": p["lead_speed_low"] + (p["lead_speed_high"] - p["lead_speed_low"]) * u1,
         "lead_position": p["lead_position_low"]
         + (p["lead_position_high"] - p["lead_position_low"]) * u2,
-        "lead_stops": seed % 2 == 0,
+        "lead_stops": brakes(seed, braking_probability(spec)),
     }
 
 
@@ -102,7 +116,7 @@ class BrakeOrGoVec:
                           + (p["lead_speed_high"] - p["lead_speed_low"]) * u[:, 0])
         self.lead_x[:] = (p["lead_position_low"]
                           + (p["lead_position_high"] - p["lead_position_low"]) * u[:, 1])
-        self.lead_stops[:] = u[:, 2] < p["stop_probability"]
+        self.lead_stops[:] = u[:, 2] < braking_probability(self.spec)
         for i, opts in enumerate(options or []):
             if not opts:
                 continue

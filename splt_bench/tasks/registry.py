@@ -82,8 +82,9 @@ def make_env(task_id: str) -> gym.Env:
     return resolve(backend(spec).env)(spec)
 
 
-def make_vec(task_id: str, num_envs: int):
-    spec = get_spec(task_id)
+def make_vec(task: str | TaskSpec, num_envs: int):
+    """The vector form of a task (an id, or a spec with its task options)."""
+    spec = get_spec(task) if isinstance(task, str) else task
     return resolve(backend(spec).vec)(spec, num_envs)
 
 

@@ -16,11 +16,11 @@ from __future__ import annotations
 import hashlib
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from splt_bench.core.errors import SpecError
+from splt_bench.core.errors import OptionsError, SpecError
 
 _ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v(\d+)$")
 _SEED_KINDS = ("data", "eval", "tune")
@@ -67,6 +67,16 @@ class Feature:
 
 
 @dataclass(frozen=True)
+class Dial:
+    """The task's stochasticity dial in [0, 1]: at ``default`` the task is the published one,
+    0 removes its random events, 1 is the most random setting it supports."""
+
+    name: str
+    default: float
+    meaning: str
+
+
+@dataclass(frozen=True)
 class TaskSpec:
     id: str
     name: str
@@ -87,6 +97,30 @@ class TaskSpec:
     features: tuple[Feature, ...] = ()
     model_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
     declared_inline: bool = False    # the spec itself carries [observation] and [models]
+    dial: Dial | None = None
+    options: dict[str, float] = field(default_factory=dict)   # task options (non-default only)
+
+    @property
+    def dial_value(self) -> float | None:
+        """The dial's value in this run (its default unless a task option sets it)."""
+        return None if self.dial is None else self.options.get(self.dial.name, self.dial.default)
+
+    def with_options(self, options: dict[str, Any] | None) -> TaskSpec:
+        """This task with ``--task-option`` values; a value equal to the default is dropped, so
+        the default task is the published one, byte for byte."""
+        known = [self.dial.name] if self.dial else []
+        chosen: dict[str, float] = {}
+        for name, value in (options or {}).items():
+            if name not in known:
+                raise OptionsError(f"{self.id}: unknown task option '{name}' (known: "
+                                   f"{', '.join(known) or 'none'})")
+            if isinstance(value, bool) or not isinstance(value, int | float) or not (
+                    0.0 <= value <= 1.0):
+                raise OptionsError(f"{self.id}: task option '{name}' = {value!r} should be a "
+                                   "number in [0, 1]")
+            if float(value) != self.dial.default:
+                chosen[name] = float(value)
+        return replace(self, options={**self.options, **chosen}) if chosen else self
 
     def features_table(self) -> list[list[str]]:
         """The features as [name, unit] pairs (manifests, shard metadata)."""
@@ -212,7 +246,7 @@ DECLARED = "declared"   # tasks/declared/<id>.toml: what a published spec does n
 def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str, Any]:
     """The spec's ``[observation]`` and ``[models]`` tables, or its declarations file's."""
     side = path.parent / DECLARED / f"{task_id}.toml"
-    inline = "observation" in raw or "models" in raw
+    inline = "observation" in raw or "models" in raw or "dial" in raw
     if inline and side.exists():
         raise SpecError(f"{side}: {path} declares its observation and models itself; remove "
                         "one of the two")
@@ -227,7 +261,20 @@ def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str
     if not isinstance(models, dict) or not all(isinstance(v, dict) for v in models.values()):
         raise SpecError(f"{where}: field 'models' should be tables [models.<kind>]")
     return {"features": features, "model_defaults": {k: dict(v) for k, v in models.items()},
-            "declared_inline": inline}
+            "declared_inline": inline, "dial": _dial(table.get("dial"), where)}
+
+
+def _dial(table: Any, path: Path) -> Dial | None:
+    if table is None:
+        return None
+    if not isinstance(table, dict):
+        raise SpecError(f"{path}: field 'dial' should be a table")
+    dial = Dial(_get(table, "name", str, path, "dial."), _get(table, "default", float, path,
+                                                              "dial."),
+                _get(table, "meaning", str, path, "dial.").strip())
+    if not 0.0 <= dial.default <= 1.0:
+        raise SpecError(f"{path}: field 'dial.default' = {dial.default} should be in [0, 1]")
+    return dial
 
 
 def _features(table: Any, path: Path, obs_dim: int) -> tuple[Feature, ...]:

@@ -83,6 +83,8 @@ class TaskHighwayEnv(HighwayEnv):
         self.road = road_class(network=network, np_random=self.np_random,
                                record_history=False)
         self.road.frequency = self.config["simulation_frequency"]
+        dial = self.task.dial                  # scales the traffic's random event rates
+        self.road.event_scale = self.task.dial_value / dial.default if dial else 1.0
 
     def _info(self, obs, action=None) -> dict:
         return {}                       # the task's events come from task_step

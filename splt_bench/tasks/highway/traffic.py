@@ -40,9 +40,10 @@ class StochasticIDMVehicle(IDMVehicle):
 
     def _random_events(self, dt: float) -> None:
         rng = self.road.np_random
-        if rng.random() < SPEED_CHANGE_RATE * dt:
+        scale = self.road.event_scale        # the task's dial (1 for the published task)
+        if rng.random() < SPEED_CHANGE_RATE * scale * dt:
             self.target_speed = float(rng.uniform(*DESIRED_SPEED))
-        if rng.random() < CUT_IN_RATE * dt and self.lane_index == self.target_lane_index:
+        if rng.random() < CUT_IN_RATE * scale * dt and self.lane_index == self.target_lane_index:
             sides = self.road.network.side_lanes(self.lane_index)
             if sides:
                 lane = sides[int(rng.integers(len(sides)))]

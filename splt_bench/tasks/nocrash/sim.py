@@ -119,6 +119,8 @@ class NoCrashSim:
                 sumo.start(["sumo", *args])
                 self.started = True
             self.rng = stream(seed, Stream.NOCRASH_SUMO)
+            if self.spec.options:        # the dial: the background drivers' Krauss sigma
+                sumo.vehicletype.setImperfection("background", self.spec.dial_value)
             for i in range(self.p.background_vehicles):
                 self._add_background(f"bg{i}")
             self.n_added = self.p.background_vehicles

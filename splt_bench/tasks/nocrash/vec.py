@@ -84,11 +84,12 @@ def serve(inbox: Connection, outbox: Connection) -> None:
             break
         try:
             if msg[0] == "reset":
-                _, task_id, seed, route = msg
-                if sim is None or sim.spec.id != task_id:
+                _, task_id, options, seed, route = msg
+                spec = get_spec(task_id).with_options(options)
+                if sim is None or sim.spec != spec:
                     if sim is not None:
                         sim.close()
-                    sim = NoCrashSim(get_spec(task_id))
+                    sim = NoCrashSim(spec)
                 obs = sim.reset(seed, route)
                 outbox.send(("ok", obs, sim.route.length_m))
             elif msg[0] == "step":
@@ -197,7 +198,8 @@ class NoCrashVec:
         routes = [route_of(self.spec, int(s), o) for s, o in zip(seeds, options, strict=True)]
         self.failed, self.routes = {}, routes
         for slot, (seed, route) in enumerate(zip(seeds, routes, strict=True)):
-            self._worker(slot).send("reset", self.spec.id, int(seed), route)
+            self._worker(slot).send("reset", self.spec.id, dict(self.spec.options), int(seed),
+                                    route)
         for slot in range(self.num_envs):
             reply = self.workers[slot].receive(WORKER_TIMEOUT_S)
             if reply[0] == "ok":
