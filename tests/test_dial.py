@@ -91,3 +91,19 @@ def test_sweep_dial_scores_every_point_and_plots(tmp_path):
     assert len(list((tmp_path / "results").rglob("*.json"))) == 4
     assert (tmp_path / "dial-sweep.png").read_bytes()[:4] == b"\x89PNG"
     assert "brake_probability" in (tmp_path / "dial-sweep.md").read_text()
+
+
+def test_committed_dial_sweep_is_regenerated_from_its_results():
+    from pathlib import Path
+
+    from splt_bench.core.io import dumps_json
+    from splt_bench.harness.sweep import aggregate, markdown
+
+    root = Path(__file__).resolve().parent.parent / "leaderboard" / "dial" / "brake-or-go-v1"
+    committed = json.loads((root / "dial-sweep.json").read_text())
+    files = sorted((root / "results").rglob("*.json"))
+    assert len(files) == len(committed["agents"]) * len(committed["values"])
+    report = aggregate(committed["task"], files, committed["agents"], committed["values"],
+                       committed["episodes"])
+    assert json.loads(dumps_json(report)) == committed
+    assert markdown(report) == (root / "dial-sweep.md").read_text()

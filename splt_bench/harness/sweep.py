@@ -69,16 +69,27 @@ def sweep_dial(task_id: str, agents: list[str], values: list[float], out: Path,
                 bar.update(1)
     finally:
         bar.close()
+    report = aggregate(task_id, files, agents, values, episodes)
+    write(out, report)
+    return report
+
+
+def aggregate(task_id: str, files: list[Path], agents: list[str], values: list[float],
+              episodes: int) -> dict[str, Any]:
+    """The sweep's points from its results files (as leaderboard rows aggregate seeds)."""
+    dial = get_spec(task_id).dial
     rows = build_rows(files)[task_id]
-    points = [_point(row, spec.dial.name, spec.dial.default) for row in rows]
-    points.sort(key=lambda p: (p["agent"], p["value"]))
-    report = {"task": task_id, "dial": {"name": spec.dial.name, "default": spec.dial.default,
-                                        "meaning": spec.dial.meaning},
-              "episodes": episodes, "values": values, "agents": agents, "points": points}
+    points = sorted((_point(row, dial.name, dial.default) for row in rows),
+                    key=lambda p: (p["agent"], p["value"]))
+    return {"task": task_id, "dial": {"name": dial.name, "default": dial.default,
+                                      "meaning": dial.meaning},
+            "episodes": episodes, "values": values, "agents": agents, "points": points}
+
+
+def write(out: Path, report: dict[str, Any]) -> None:
     atomic_write_json(out / "dial-sweep.json", report)
     atomic_write_bytes(out / "dial-sweep.md", markdown(report).encode())
     atomic_write_bytes(out / "dial-sweep.png", plot(report))
-    return report
 
 
 def _point(row: Row, dial: str, default: float) -> dict[str, Any]:
