@@ -299,6 +299,17 @@ def _plot_label(label: str) -> str:
     return label.replace("$", r"\$")   # no mathtext from labels
 
 
+def error_bars(stats: list[dict[str, float | None]]
+               ) -> tuple[list[float], list[float], list[float]]:
+    """(means, lower, upper error-bar lengths) of interval statistics; 0 where one is unknown."""
+    means = [s["mean"] if s["mean"] is not None else 0.0 for s in stats]
+    lo = [m - s["ci95_low"] if s["ci95_low"] is not None else 0.0
+          for m, s in zip(means, stats, strict=True)]
+    hi = [s["ci95_high"] - m if s["ci95_high"] is not None else 0.0
+          for m, s in zip(means, stats, strict=True)]
+    return means, lo, hi
+
+
 def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     import matplotlib
 
@@ -311,12 +322,7 @@ def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     fig, axes = plt.subplots(1, len(plotted), figsize=(4 * len(plotted), 0.5 * len(rows) + 2))
     for ax, key in zip(axes, plotted, strict=True):
         header = next(h for k, h, _ in COLUMNS if k == key)
-        stats = [row.stats(key) for row in rows]
-        means = [s["mean"] if s["mean"] is not None else 0.0 for s in stats]
-        lo = [m - s["ci95_low"] if s["ci95_low"] is not None else 0.0
-              for m, s in zip(means, stats, strict=True)]
-        hi = [s["ci95_high"] - m if s["ci95_high"] is not None else 0.0
-              for m, s in zip(means, stats, strict=True)]
+        means, lo, hi = error_bars([row.stats(key) for row in rows])
         y = np.arange(len(rows))
         ax.barh(y, means, xerr=[lo, hi], color="#4c72b0", capsize=3)
         ax.set_yticks(y, labels if ax is axes[0] else [""] * len(rows))

@@ -21,7 +21,15 @@ from tqdm import tqdm
 from splt_bench.core.errors import OptionsError
 from splt_bench.core.io import atomic_write_bytes, atomic_write_json
 from splt_bench.harness.isolation import load_agent
-from splt_bench.harness.leaderboard import Row, _plot_label, _png, build_rows, md_escape
+from splt_bench.harness.leaderboard import (
+    Row,
+    _cell,
+    _plot_label,
+    _png,
+    build_rows,
+    error_bars,
+    md_escape,
+)
 from splt_bench.harness.score import score
 from splt_bench.tasks.registry import get_spec
 
@@ -99,13 +107,6 @@ def _point(row: Row, dial: str, default: float) -> dict[str, Any]:
             **{key: row.stats(key) for key in METRICS}}
 
 
-def _fmt(stat: dict[str, float | None]) -> str:
-    if stat["mean"] is None:
-        return "-"
-    text = f"{stat['mean']:.2f}"
-    return text + (f" ± {stat['std']:.2f}" if stat.get("std") is not None else "")
-
-
 def markdown(report: dict[str, Any]) -> str:
     dial = report["dial"]
     lines = [f"# {report['task']}: {dial['name']} sweep", "",
@@ -115,8 +116,9 @@ def markdown(report: dict[str, Any]) -> str:
              f"| Agent | {dial['name']} | Seeds | Success % | Collisions/km | Return | "
              "Driving score | Failures |", "|---|---|---|---|---|---|---|---|"]
     for p in report["points"]:
+        cells = [_cell(p[k]["mean"], p[k]["std"], 2) for k in METRICS]
         lines.append(f"| {md_escape(p['agent'])} | {p['value']:g} | {len(p['seeds'])} | "
-                     + " | ".join(_fmt(p[k]) for k in METRICS) + f" | {p['failures']} |")
+                     + " | ".join(cells) + f" | {p['failures']} |")
     return "\n".join(lines) + "\n"
 
 
@@ -132,13 +134,8 @@ def plot(report: dict[str, Any]) -> bytes:
         for agent in agents:
             pts = [p for p in report["points"] if p["agent"] == agent and p[key]["mean"]
                    is not None]
-            x = [p["value"] for p in pts]
-            y = [p[key]["mean"] for p in pts]
-            low = [p[key]["mean"] - (p[key]["ci95_low"] if p[key]["ci95_low"] is not None
-                                     else p[key]["mean"]) for p in pts]
-            high = [(p[key]["ci95_high"] if p[key]["ci95_high"] is not None
-                     else p[key]["mean"]) - p[key]["mean"] for p in pts]
-            ax.errorbar(x, y, yerr=[low, high], marker="o", capsize=3,
+            y, low, high = error_bars([p[key] for p in pts])
+            ax.errorbar([p["value"] for p in pts], y, yerr=[low, high], marker="o", capsize=3,
                         label=_plot_label(agent))
         ax.axvline(report["dial"]["default"], color="grey", lw=0.8, ls=":")
         ax.set_xlabel(report["dial"]["name"])
