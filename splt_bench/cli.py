@@ -198,6 +198,10 @@ def score(
     = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
     task_option: TaskOptions = None,
+    trace: Annotated[bool, typer.Option(help="also write one row per decision (predicted and "
+                                             "realised return, the planner's facts) to "
+                                             "<out>.trace.parquet; see `splt-bench diagnose`")]
+    = False,
 ) -> None:
     """Score an agent on a task's evaluation seeds."""
     from splt_bench.harness.score import provenance
@@ -208,10 +212,82 @@ def score(
     overrides = provenance(label, dataset, training_seed)
     results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
                   progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb,
-                  task_options=parse_task_options(task_option))
+                  task_options=parse_task_options(task_option), trace=trace)
     print_summary(results)
     if out_file is not None:
         out.print(f"results written to {out_file}")
+
+
+@app.command()
+@_errors
+def diagnose(
+    results: Annotated[list[Path], typer.Argument(help="results files or folders")],
+    out_dir: Annotated[Path | None, typer.Option(
+        "--out", help="also write diagnose.md and diagnose.png here")] = None,
+) -> None:
+    """Predicted vs realised returns and planner traces of scored runs (see `score --trace`)."""
+    from splt_bench.harness.diagnose import _terms
+    from splt_bench.harness.diagnose import diagnose as run
+
+    rows = run(results, out_dir)
+    names = [k for k in ("world_spread", "min_max_disagree", "beam_spread")
+             if any(k in r["trace"] for r in rows)]      # all of them: --out's diagnose.md
+    table = Table("agent", "episodes", "terms", "decisions", "predicted", "realised",
+                  "gap [95% CI]", "success %", *names)
+    for r in rows:
+        g = r["gap"]
+        gap = "-" if g["mean"] is None else (f"{g['mean']:.2f} [{g['ci95_low']:.2f}, "
+                                             f"{g['ci95_high']:.2f}]")
+        table.add_row(r["label"], str(r["episodes"]), _terms(r["terms"]), str(r["decisions"]),
+                      *["-" if r[k] is None else f"{r[k]:.2f}" for k in ("predicted",
+                                                                         "realised")],
+                      gap, f"{r['success']:.1f}",
+                      *["-" if k not in r["trace"] else f"{r['trace'][k]:.3f}" for k in names])
+    out.print(table)
+    if out_dir is not None:
+        out.print(f"written to {out_dir}/diagnose.md and {out_dir}/diagnose.png")
+
+
+@app.command()
+@_errors
+def inspect(
+    folder: Annotated[Path, typer.Argument(help="an SPLT checkpoint folder")],
+    dataset: Annotated[Path, typer.Option(help="dataset folder (usually the one it was "
+                                               "trained on)")],
+    windows: Annotated[int, typer.Option(help="windows sampled from the dataset")] = 2048,
+    out_dir: Annotated[Path | None, typer.Option(
+        "--out", help="also write inspect.json and inspect.png here")] = None,
+) -> None:
+    """Latent usage and KL, world-decoder error and return spread across world latents."""
+    from splt_bench.core.io import atomic_write_bytes, atomic_write_json
+    from splt_bench.harness.health import inspect_checkpoint, plot
+
+    _positive("--windows", windows)
+    report = inspect_checkpoint(folder, dataset, windows)
+    table = Table("latent", "KL to prior (bits)", "information (bits)", "usage of each value",
+                  title=f"{folder} on {report['dataset']['id']} ({report['windows']} windows)")
+    for side in ("world", "policy"):
+        for lat in report[f"{side}_latents"]:
+            table.add_row(f"{side} {lat['latent']}", f"{lat['kl_bits']:.3f}",
+                          f"{lat['information_bits']:.3f}",
+                          " / ".join(f"{u:.2f}" for u in lat["usage"]))
+    out.print(table)
+    errors = Table("world decoder head", "MSE, own latent", "MSE, any latent")
+    for head, e in report["world_decoder_error"].items():
+        errors.add_row(head, f"{e['own_latent']:.4f}", f"{e['any_latent']:.4f}")
+    out.print(errors)
+    rs = report["return_spread"]
+    share = ("-" if rs["share_of_value_range"] is None
+             else f"{100 * rs['share_of_value_range']:.1f} %")
+    out.print(f"predicted r + γV spread across world latents: {rs['mean']:.3f} (the data's "
+              f"5-95 % value range is {rs['value_range_5_95']:.3f}; {share} of it)",
+              highlight=False)
+    if not report["trained_on_this_dataset"]:
+        out.print("[yellow]note: the checkpoint was trained on another dataset[/yellow]")
+    if out_dir is not None:
+        atomic_write_json(out_dir / "inspect.json", report)
+        atomic_write_bytes(out_dir / "inspect.png", plot(report))
+        out.print(f"written to {out_dir}/inspect.json and inspect.png")
 
 
 @app.command()
@@ -297,14 +373,32 @@ def train(
     = None,
     threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+    eval_every: Annotated[int | None, typer.Option(
+        help="score the model on the task's tuning seeds every N updates (and at the end) "
+             "into <out>/curve.json and curve.png")] = None,
+    eval_episodes: Annotated[int, typer.Option(help="tuning episodes per curve point")] = 50,
+    eval_task: Annotated[str | None, typer.Option(
+        help="task of the curve (default: the dataset's)")] = None,
+    eval_agent: Annotated[str | None, typer.Option(
+        help="agent options for the curve, k=v[:k=v] (e.g. target=0.85 for DT)")] = None,
 ) -> None:
     """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
     from splt_bench.models.recipes import fit
 
     _positive("--updates", updates)
     _positive("--threads", threads)
+    _positive("--eval-every", eval_every)
+    _positive("--eval-episodes", eval_episodes)
+    curve = None
+    if eval_every is not None:
+        from splt_bench.agents.loader import check_ranges, parse_params
+        from splt_bench.harness.curves import LearningCurve
 
-    meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress)
+        options = parse_params(eval_agent.split(":"), eval_agent) if eval_agent else {}
+        check_ranges(options, eval_agent or "")
+        curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
+    meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
+               curve, eval_every or 0)
     logs = meta["final_logs"]
     if meta.get("already_trained"):
         out.print(f"{out_dir} already holds this {model} run ({meta['updates']} updates, final "
@@ -312,6 +406,9 @@ def train(
         return
     out.print(f"{model} trained for {meta['updates']} updates ({meta['train_wall_s_this_run']} s"
               f" this run); final loss {logs['loss']:.4f}; checkpoint in {out_dir}")
+    if curve is not None:
+        out.print(f"learning curve ({len(curve.points)} points) in {out_dir}/curve.json and "
+                  "curve.png")
 
 
 @app.command("sweep-dial")

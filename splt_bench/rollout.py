@@ -15,12 +15,22 @@ never costs another episode its result.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from splt_bench.core.agents import BatchAction, BatchAgent, describe_exception, nonfinite
+from splt_bench.core.agents import (
+    MAX_TRACE_COLUMNS,
+    UNDISCOUNTED,
+    BatchAction,
+    BatchAgent,
+    PredictionTerms,
+    describe_exception,
+    nonfinite,
+    prediction_terms,
+    trace_name,
+)
 from splt_bench.tasks.registry import make_vec, max_envs
 from splt_bench.tasks.spec import TaskSpec
 
@@ -64,6 +74,10 @@ class EpisodeRecord:
     predicted_return: float | None      # the agent's own estimate at the first step
     failure: Failure | None
     trajectory: Trajectory | None = None
+    rewards: np.ndarray | None = None   # (length,) the task's reward at each step
+    predictions: np.ndarray | None = None   # (length,) predicted_return per decision, NaN
+    trace: dict[str, np.ndarray] = field(default_factory=dict)   # name -> (length,), NaN
+    prediction_terms: PredictionTerms | None = None   # what the predictions claim to be
 
     @property
     def collisions(self) -> int:
@@ -85,6 +99,13 @@ class EpisodeRecord:
     def success(self) -> bool:
         return success(self.failure is not None, self.collisions, self.goal_reached)
 
+    def decisions(self) -> dict[str, Any]:
+        """``prediction`` and ``trace`` of :func:`decision_facts` (empty without per-step data)."""
+        if self.rewards is None or self.predictions is None:
+            return {"prediction": None, "trace": {}}
+        return decision_facts(self.rewards, self.predictions, self.trace,
+                              self.prediction_terms or UNDISCOUNTED)
+
     def raw(self) -> dict[str, Any]:
         """The episode's raw facts as stored in a results file."""
         return {"seed": self.seed, "length": self.length, "reward_sum": self.ret,
@@ -94,9 +115,43 @@ class EpisodeRecord:
                 "events": [{"type": kind, "step": step} for kind, step in self.events],
                 "clipped_actions": self.clipped_actions,
                 "predicted_return": self.predicted_return,
+                **self.decisions(),
                 "failure": None if self.failure is None else {
                     "reason": self.failure.reason, "step": self.failure.step,
                     "source": self.failure.source}}
+
+
+def realised_returns(rewards: np.ndarray, terms: PredictionTerms) -> np.ndarray:
+    """(T,) rewards -> (T,) the realised counterpart of a prediction at each decision t:
+    sum_{k<L} discount^k r_{t+k}, L = :meth:`PredictionTerms.steps_covered` (T - t)."""
+    T = len(rewards)
+    to_go = np.zeros(T + 1)              # discounted return from t to the end
+    for t in range(T - 1, -1, -1):
+        to_go[t] = rewards[t] + terms.discount * to_go[t + 1]
+    if terms.horizon is None or terms.bootstrap:
+        return to_go[:T]
+    end = np.minimum(np.arange(T) + terms.horizon, T)
+    return to_go[:T] - terms.discount ** (end - np.arange(T)) * to_go[end]
+
+
+def decision_facts(rewards: np.ndarray, predictions: np.ndarray, trace: dict[str, np.ndarray],
+                   terms: PredictionTerms) -> dict[str, Any]:
+    """An episode's per-decision raw facts for a results file: ``prediction`` (decisions with a
+    prediction, mean predicted, mean realised on ``terms``; None without any) and ``trace``
+    (per name: decisions reported and mean)."""
+    known = np.isfinite(predictions)
+    prediction = None
+    if known.any():
+        realised = realised_returns(np.asarray(rewards, np.float64), terms)
+        prediction = {"decisions": int(known.sum()),
+                      "predicted_mean": float(predictions[known].mean()),
+                      "realised_mean": float(realised[known].mean())}
+    facts = {}
+    for name, column in sorted(trace.items()):
+        ok = np.isfinite(column)
+        if ok.any():
+            facts[name] = {"decisions": int(ok.sum()), "mean": float(column[ok].mean())}
+    return {"prediction": prediction, "trace": facts}
 
 
 def success(failed: bool, collisions: int, goal_reached: bool | None) -> bool:
@@ -158,6 +213,18 @@ def check_batch_action(out: Any, n: int, action_dim: int) -> BatchAction:
         if predicted.shape != (n,) or not np.issubdtype(predicted.dtype, np.number):
             raise ValueError(f"predicted_return of shape {predicted.shape}, expected ({n},)")
         predicted = predicted.astype(np.float64)
+    trace = None
+    if out.trace is not None:
+        if not isinstance(out.trace, dict) or len(out.trace) > MAX_TRACE_COLUMNS:
+            raise ValueError(f"trace is not a dict of at most {MAX_TRACE_COLUMNS} names -> "
+                             "arrays")
+        trace = {}
+        for name, column in out.trace.items():
+            column = np.asarray(column)
+            if column.shape != (n,) or not np.issubdtype(column.dtype, np.number):
+                raise ValueError(f"trace {str(name)[:40]!r} of shape {column.shape}, expected "
+                                 f"({n},) numbers")
+            trace[trace_name(name)] = column.astype(np.float64)
     if not isinstance(out.failures, dict):
         raise ValueError("failures is not a dict of slot -> reason")
     for slot, reason in out.failures.items():
@@ -168,7 +235,8 @@ def check_batch_action(out: Any, n: int, action_dim: int) -> BatchAction:
     if not all(isinstance(s, int | np.integer) and 0 <= s < n for s in lost):
         raise ValueError(f"lost slots {sorted(map(repr, lost))} are not all in [0, {n})")
     return BatchAction(actions.astype(np.float64), predicted,
-                       {int(k): v for k, v in out.failures.items()}, {int(s) for s in lost})
+                       {int(k): v for k, v in out.failures.items()}, {int(s) for s in lost},
+                       trace)
 
 
 class _Accumulator:
@@ -189,7 +257,10 @@ class _Accumulator:
         self.goal = np.zeros(n, bool)
         self.has_goal = False
         self.terminated, self.truncated = np.zeros(n, bool), np.zeros(n, bool)
-        self.predicted = np.full(n, np.nan)
+        self.rewards = np.zeros((n, t_max))
+        self.predictions = np.full((n, t_max), np.nan)
+        self.trace: dict[str, np.ndarray] = {}
+        self.terms: PredictionTerms | None = None     # the agent's, checked at reset
         if record:
             self.obs_buf = np.zeros((n, t_max + 1, obs.shape[1]), np.float32)
             self.act_buf = np.zeros((n, t_max, spec.action_dim), np.float32)
@@ -216,6 +287,7 @@ class _Accumulator:
         live, ev = self.live, step.events
         self.length += live
         self.ret += np.where(live, step.reward, 0.0)
+        self.rewards[:, t] = np.where(live, step.reward, 0.0)
         self.distance += np.where(live, ev.distance_m, 0.0)
         self.progress += np.where(live, ev.progress_m, 0.0)
         kinds = [(COLLISION, ev.collisions), *sorted(ev.infractions.items())]
@@ -244,23 +316,25 @@ class _Accumulator:
         for k in range(len(self.seeds)):
             if k in self.lost:
                 continue
-            traj = None
+            traj, T = None, int(self.length[k])
             if self.record and self.failure[k] is None:
-                T = int(self.length[k])
                 traj = Trajectory(self.obs_buf[k, :T + 1], self.act_buf[k, :T],
                                   self.rew_buf[k, :T], bool(self.terminated[k]),
                                   bool(self.truncated[k]),
                                   {name: col[k, :T] for name, col in self.ev_buf.items()})
+            first = self.predictions[k, 0] if T else np.nan
             out[k] = EpisodeRecord(
-                seed=self.seeds[k], length=int(self.length[k]), ret=float(self.ret[k]),
+                seed=self.seeds[k], length=T, ret=float(self.ret[k]),
                 terminated=bool(self.terminated[k]), truncated=bool(self.truncated[k]),
                 distance_m=float(self.distance[k]), progress_m=float(self.progress[k]),
                 route_length_m=float(self.route_length[k]),
                 goal_reached=bool(self.goal[k]) if self.has_goal else None,
                 events=self.events[k], clipped_actions=int(self.clipped[k]),
-                predicted_return=None if np.isnan(self.predicted[k]) else float(
-                    self.predicted[k]),
-                failure=self.failure[k], trajectory=traj)
+                predicted_return=None if np.isnan(first) else float(first),
+                failure=self.failure[k], trajectory=traj, rewards=self.rewards[k, :T].copy(),
+                predictions=self.predictions[k, :T].copy(),
+                trace={name: col[k, :T].copy() for name, col in self.trace.items()},
+                prediction_terms=self.terms)
         return out
 
 
@@ -309,6 +383,7 @@ def _reset_agent(b: _Accumulator, agent: BatchAgent) -> None:
             b.fail(int(slot), f"agent reset failed: {reason}", 0)
         for slot in getattr(agent, "lost_at_reset", ()):
             b.lose(int(slot))
+        b.terms = prediction_terms(getattr(agent, "prediction_terms", None))
     except Exception as e:
         for slot in range(len(b.seeds)):
             b.fail(slot, f"agent reset failed: {describe_exception(e)}", 0)
@@ -329,11 +404,17 @@ def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndar
         b.fail(slot, reason, t)
     for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(out.actions), axis=1)):
         b.fail(slot, f"agent returned a bad action: {nonfinite(out.actions[slot])}", t)
-    if t == 0 and out.predicted_return is not None:
+    if out.predicted_return is not None:
         p = out.predicted_return
         for slot in np.flatnonzero(b.live & np.isinf(p)):
             b.fail(slot, f"agent returned a bad predicted_return: {p[slot]}", t)
-        b.predicted = np.where(b.live, p, np.nan)
+        b.predictions[:, t] = np.where(b.live, p, np.nan)
+    for name, column in (out.trace or {}).items():
+        for slot in np.flatnonzero(b.live & np.isinf(column)):
+            b.fail(slot, f"agent returned a bad trace value {name}: {column[slot]}", t)
+        if name not in b.trace:
+            b.trace[name] = np.full(b.predictions.shape, np.nan)
+        b.trace[name][:, t] = np.where(b.live, column, np.nan)
     return np.where(b.live[:, None], out.actions, 0.0)
 
 

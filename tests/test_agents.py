@@ -1,3 +1,4 @@
+import json
 import textwrap
 
 import numpy as np
@@ -59,6 +60,28 @@ class Brake:
 
 def good(scale=1.0):
     return Brake()
+
+class NextReward:
+    prediction_terms = {"discount": 0.9, "horizon": 1}    # claims: the next reward only
+    def reset(self, task, seed):
+        self.t = 0
+    def act(self, observation):
+        self.t += 1
+        return np.array([-1.0]), {"predicted_return": 2.0, "trace": {"step_no": self.t}}
+
+def next_reward():
+    return NextReward()
+
+class BadTerms(NextReward):
+    prediction_terms = {"discount": 2.0}
+
+def bad_terms():
+    return BadTerms()
+
+def bad_trace():
+    agent = NextReward()
+    agent.act = lambda observation: (np.array([0.0]), {"trace": {"Bad Name": 1.0}})
+    return agent
 
 class Bad:
     def __init__(self, mode):
@@ -146,8 +169,42 @@ def test_factory_agent_and_optimism_gap(agents_module):
     assert results["agent"]["params"] == {"scale": 2}
     eps = results["episodes"]
     assert all(e["predicted_return"] == 60.0 for e in eps)
-    gap = np.mean([60.0 - e["return"] for e in eps])
+    # no declared terms: the undiscounted return-to-go, at every decision
+    assert results["prediction_terms"] == {"discount": 1.0, "horizon": None, "bootstrap": False}
+    assert all(e["prediction"]["decisions"] == e["length"] for e in eps)
+    assert all(e["prediction"]["realised_mean"] != e["reward_sum"] for e in eps
+               if e["length"] > 1)
+
+
+def test_declared_terms_and_trace_cross_the_worker(agents_module, tmp_path):
+    from splt_bench.harness.results import load_results
+    from splt_bench.harness.trace import read_trace
+
+    out = tmp_path / "r.json"
+    results = score("brake-or-go-v1", f"{agents_module}:next_reward", 4, progress=False,
+                    out=out, trace=True)
+    assert results["prediction_terms"] == {"discount": 0.9, "horizon": 1, "bootstrap": False}
+    eps = results["episodes"]
+    # horizon 1: the realised counterpart of each decision is that step's reward
+    for e in eps:
+        assert e["prediction"]["realised_mean"] == pytest.approx(e["reward_sum"] / e["length"])
+        assert e["trace"]["step_no"] == {"decisions": e["length"],
+                                         "mean": pytest.approx((e["length"] + 1) / 2)}
+    decisions = sum(e["length"] for e in eps)
+    gap = sum(e["length"] * 2.0 - e["reward_sum"] for e in eps) / decisions
     assert results["summary"]["optimism_gap"]["mean"] == pytest.approx(gap)
+    rows = read_trace(out, load_results(out))
+    assert len(rows["step"]) == decisions == results["trace_file"]["rows"]
+    assert np.all(rows["predicted"] == 2.0) and np.all(rows["step_no"] == rows["step"] + 1)
+
+
+@pytest.mark.parametrize("factory, reason", [
+    ("bad_terms", "prediction_terms discount = 2.0 should be in (0, 1]"),
+    ("bad_trace", "trace name 'Bad Name' should be"),
+])
+def test_bad_terms_or_trace_fail_the_episodes(agents_module, factory, reason):
+    results = score("brake-or-go-v1", f"{agents_module}:{factory}", 2, progress=False)
+    assert all(reason in e["failure"]["reason"] for e in results["episodes"])
 
 
 @pytest.mark.parametrize("spec, match", [
@@ -272,3 +329,26 @@ def test_progress_counts_every_episode_once(agents_module, toy_spec):
     records = run_episodes(toy_spec, loaded.agent, [0, 1, 2, 3], on_done=counted.append)
     assert sum(counted) == len(records) == 4
     assert len(counted) > 1                     # reported as episodes end, not once at the end
+
+
+def test_trace_file_is_checked_and_diagnosed(agents_module, tmp_path):
+    from splt_bench.core.errors import ResultsError
+    from splt_bench.harness.diagnose import diagnose
+    from splt_bench.harness.trace import trace_path
+
+    out = tmp_path / "r.json"
+    score("brake-or-go-v1", f"{agents_module}:next_reward", 3, progress=False, out=out,
+          trace=True)
+    rows = diagnose([out], tmp_path)
+    assert rows[0]["traced"] and rows[0]["decisions"] == sum(
+        e["length"] for e in json.loads(out.read_text())["episodes"])
+    assert rows[0]["trace"]["step_no"] > 1
+    assert (tmp_path / "diagnose.png").read_bytes()[:4] == b"\x89PNG"
+    assert "step_no" in (tmp_path / "diagnose.md").read_text()
+    trace = trace_path(out)
+    trace.write_bytes(trace.read_bytes() + b"x")                       # tampered
+    with pytest.raises(ResultsError, match="sha256 does not match"):
+        diagnose([out])
+    trace.unlink()
+    with pytest.raises(ResultsError, match="trace file not found"):
+        diagnose([out])

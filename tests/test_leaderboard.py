@@ -174,3 +174,24 @@ def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path):
                 f"{committed} is stale: run `splt-bench leaderboard leaderboard/results "
                 "--out leaderboard`")
     assert (tmp_path / "index.html").read_bytes() == (root / "index.html").read_bytes()
+
+
+def test_splt1_results_are_read_by_upgrading_in_memory(tmp_path):
+    """Committed schema-2.0 / splt-1 files keep their bytes and load with an empty gap; an
+    edited one is still refused."""
+    from splt_bench.core.errors import ResultsError
+    from splt_bench.harness.results import load_results
+
+    committed = Path(__file__).resolve().parent.parent / "leaderboard/results/brake-or-go-v1"
+    path = committed / "bc-s0.json"
+    old = json.loads(path.read_text())
+    assert (old["schema_version"], old["scoring_version"]) == ("2.0", "splt-1")
+    results = load_results(path)
+    assert results["upgraded_from"] == {"schema_version": "2.0", "scoring_version": "splt-1"}
+    assert results["summary"]["optimism_gap"]["mean"] is None
+    assert results["summary"]["return"] == old["summary"]["return"]
+    old["summary"]["return"]["mean"] += 1.0
+    edited = tmp_path / "edited.json"
+    edited.write_text(json.dumps(old))
+    with pytest.raises(ResultsError, match="field 'summary.return' disagrees"):
+        load_results(edited)

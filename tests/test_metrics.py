@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 
+from splt_bench.core.agents import UNDISCOUNTED, PredictionTerms
 from splt_bench.harness.metrics import (
     LB1_PENALTY,
     across_seeds,
@@ -9,7 +10,7 @@ from splt_bench.harness.metrics import (
     summarize,
     wilson,
 )
-from splt_bench.rollout import EpisodeRecord, Failure
+from splt_bench.rollout import EpisodeRecord, Failure, realised_returns
 
 
 def record(collisions=0, infractions=None, **kw):
@@ -93,15 +94,52 @@ def test_per_km_rates_are_pooled(toy_spec):
     assert s["collisions_per_km"]["std"] is None
 
 
-def test_summary_statistics_and_optimism_gap(toy_spec):
-    eps = [metrics(record(ret=r, predicted_return=p), toy_spec)
-           for r, p in [(10.0, 30.0), (20.0, 20.0), (30.0, None)]]
+def test_summary_statistics(toy_spec):
+    eps = [metrics(record(ret=r), toy_spec) for r in (10.0, 20.0, 30.0)]
     s = summarize(eps)
     assert s["return"]["mean"] == pytest.approx(20.0)
     assert s["return"]["std"] == pytest.approx(10.0)                  # ddof 1
     assert s["return"]["ci95_low"] == pytest.approx(20.0 - 1.96 * 10.0 / 3 ** 0.5)
-    assert s["optimism_gap"]["mean"] == pytest.approx(10.0)           # (20 + 0) / 2
     assert s["success_rate"]["mean"] == 100.0
+    assert s["optimism_gap"]["mean"] is None                          # nothing was predicted
+
+
+def decided(rewards, predictions, terms=UNDISCOUNTED, trace=None):
+    n = len(rewards)
+    return record(length=n, ret=float(sum(rewards)), rewards=np.array(rewards, float),
+                  predictions=np.array(predictions, float), prediction_terms=terms,
+                  trace={k: np.array(v, float) for k, v in (trace or {}).items()})
+
+
+def test_optimism_gap_is_pooled_over_every_decision(toy_spec):
+    # undiscounted return-to-go: [4, 3, 2, 1] and [4, 2]; the second episode predicts once
+    eps = [metrics(decided([1, 1, 1, 1], [5, 5, 5, 5]), toy_spec),
+           metrics(decided([2, 2], [np.nan, 10]), toy_spec),
+           metrics(record(ret=7.0), toy_spec)]                         # no predictions at all
+    assert eps[0]["prediction"] == {"decisions": 4, "predicted_mean": 5.0,
+                                    "realised_mean": 2.5}
+    assert eps[2]["prediction"] is None
+    gap = summarize(eps)["optimism_gap"]
+    assert gap["mean"] == pytest.approx((1 + 2 + 3 + 4 + 8) / 5)      # decisions, not episodes
+    assert gap["ci95_low"] <= gap["mean"] <= gap["ci95_high"]
+
+
+def test_realised_return_follows_the_declared_terms():
+    rewards = np.array([1.0, 2.0, 4.0])
+    assert realised_returns(rewards, UNDISCOUNTED).tolist() == [7.0, 6.0, 4.0]
+    two = PredictionTerms(discount=0.5, horizon=2)                     # next two rewards only
+    assert realised_returns(rewards, two).tolist() == [2.0, 4.0, 4.0]
+    boot = PredictionTerms(discount=0.5, horizon=2, bootstrap=True)    # the whole future
+    assert realised_returns(rewards, boot).tolist() == [3.0, 4.0, 4.0]
+
+
+def test_trace_means_per_episode_and_pooled(toy_spec):
+    eps = [metrics(decided([0, 0], [1, 1], trace={"world_spread": [2, 4]}), toy_spec),
+           metrics(decided([0, 0, 0, 0], [1, 1, 1, 1],
+                           trace={"world_spread": [1, np.nan, 1, 1]}), toy_spec)]
+    assert eps[0]["trace"] == {"world_spread": {"decisions": 2, "mean": 3.0}}
+    pooled = summarize(eps)["trace"]["world_spread"]
+    assert pooled == {"decisions": 5, "mean": pytest.approx(9 / 5)}
 
 
 def test_wilson_interval_known_values_and_bounds():

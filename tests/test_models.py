@@ -87,3 +87,26 @@ def test_model_contract(kind, small_dataset, toy_spec, tmp_path, monkeypatch):
     for (name, x), (_, y) in zip(loaded.state_dict().items(), resumed.state_dict().items(),
                                  strict=True):
         torch.testing.assert_close(x, y, msg=name)
+
+
+def test_learning_curve_scores_tuning_seeds_and_leaves_the_weights_alone(small_dataset,
+                                                                          tmp_path):
+    import json
+
+    from safetensors.torch import load_file
+
+    from splt_bench.harness.curves import LearningCurve
+    from splt_bench.models.recipes import fit
+
+    plain, curved = tmp_path / "plain", tmp_path / "curved"
+    fit("dt", small_dataset, 0, plain, updates=6, progress=False)
+    curve = LearningCurve(curved, "dt", 4, agent_options={"target": 0.9})
+    fit("dt", small_dataset, 0, curved, updates=6, progress=False, evaluate=curve, eval_every=4)
+    a, b = (load_file(str(p / "model.safetensors")) for p in (plain, curved))
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    saved = json.loads((curved / "curve.json").read_text())
+    assert [p["updates"] for p in saved["points"]] == [4, 6]           # every 4 and the end
+    assert saved["split"] == "tune" and saved["agent_options"] == {"target": 0.9}
+    from splt_bench.tasks.registry import get_spec
+    assert all(s in get_spec(saved["task"]).seeds["tune"] for s in saved["seeds"])
+    assert (curved / "curve.png").read_bytes()[:4] == b"\x89PNG"

@@ -2,7 +2,6 @@ import json
 import math
 import shutil
 
-import numpy as np
 import pytest
 import torch
 
@@ -66,8 +65,8 @@ def test_cached_planner_equals_naive():
     model = SPLT(SPLTConfig(**TINY)).eval()
     obs, act = torch.randn(3, 5, 4) * 5, torch.randn(3, 4, 1)
     for k, h in [(5, 5), (1, 3), (3, 1)]:
-        a1, _, R1 = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=True)
-        a2, _, R2 = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=False)
+        a1, _, R1, _ = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=True)
+        a2, _, R2, _ = plan(model, obs[:, -k:], act[:, 5 - k:][:, : k - 1], h, cached=False)
         torch.testing.assert_close(R1, R2, atol=1e-4, rtol=1e-5)
         torch.testing.assert_close(a1, a2, atol=1e-5, rtol=1e-5)
 
@@ -163,8 +162,18 @@ def test_checkpoint_agent_through_the_harness(saved_checkpoint):
     assert results["training_seed"] == 3 and results["dataset"]["id"].startswith("brake-or-go")
     eps = results["episodes"]
     assert all(e["failure"] is None and e["predicted_return"] is not None for e in eps)
-    assert results["summary"]["optimism_gap"]["mean"] == pytest.approx(
-        np.mean([e["predicted_return"] - e["return"] for e in eps]))
+    terms = results["prediction_terms"]     # R_ij: discounted, with the value bootstrap
+    assert terms == {"discount": results["agent"]["config"]["model"]["gamma"],
+                     "horizon": results["agent"]["config"]["model"]["horizon"],
+                     "bootstrap": True}
+    assert all(e["prediction"]["decisions"] == e["length"] for e in eps)
+    assert set(eps[0]["trace"]) == {"chosen_min", "chosen_max", "chosen_mean", "world_spread",
+                                    "best_min", "best_max", "best_mean", "min_max_disagree"}
+    for e in eps:     # the chosen row's spread is its max - min
+        t = {k: v["mean"] for k, v in e["trace"].items()}
+        assert t["world_spread"] == pytest.approx(t["chosen_max"] - t["chosen_min"])
+        assert t["best_min"] <= t["best_mean"] <= t["best_max"]
+        assert 0.0 <= t["min_max_disagree"] <= 1.0
     with pytest.raises(AgentSpecError, match="planner = 'best' should be one of"):
         score("brake-or-go-v1", f"{saved_checkpoint}:planner=best", 2, progress=False)
     with pytest.raises(AgentSpecError, match="unexpected keyword argument 'beam'"):
@@ -181,3 +190,22 @@ def test_reference_checkpoint_reproduces_the_toy_result():
     optimistic = score("brake-or-go-v1", "splt-toy-reference:planner=max", 100, progress=False)
     assert optimistic["summary"]["success_rate"]["mean"] < 100.0
     assert optimistic["summary"]["return"]["mean"] < results["summary"]["return"]["mean"]
+
+
+def test_inspect_reports_latents_and_the_world_decoder(saved_checkpoint, small_dataset):
+    from splt_bench.harness.health import inspect_checkpoint, latent_report, plot
+
+    report = inspect_checkpoint(saved_checkpoint, small_dataset, windows=64)
+    assert report["trained_on_this_dataset"] and report["windows"] == 64
+    assert len(report["world_latents"]) == 2 and len(report["policy_latents"]) == 3
+    for lat in report["world_latents"] + report["policy_latents"]:
+        assert sum(lat["usage"]) == pytest.approx(1.0) and lat["kl_bits"] >= -1e-6
+    assert set(report["world_decoder_error"]) == {"delta", "reward", "value"}
+    assert report["return_spread"]["mean"] >= 0.0
+    assert plot(report)[:4] == b"\x89PNG"
+    # a latent every window encodes the same way carries nothing, however sure it is
+    dead = torch.tensor([[[4.0, -4.0]]]).repeat(50, 1, 1)
+    assert latent_report(dead)[0]["information_bits"] == pytest.approx(0.0, abs=1e-6)
+    assert latent_report(dead)[0]["kl_bits"] > 0.9
+    split = torch.cat([dead[:25], -dead[25:]])                       # half one way, half other
+    assert latent_report(split)[0]["information_bits"] == pytest.approx(0.998, abs=0.01)

@@ -61,7 +61,7 @@ def test_beam_search_finds_the_best_action():
     assert best.tolist() == [[7]] * 3
     gamma = CFG.gamma
     expected = sum(gamma ** k * 7.5 for k in range(3)) + gamma ** 3 * 0.5
-    assert torch.allclose(value, torch.full((3,), expected))
+    assert torch.allclose(value[:, 0], torch.full((3,), expected))   # the best kept beam
 
 
 def test_shared_prefix_cache_gives_the_plain_cache_results(rng):

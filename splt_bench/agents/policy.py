@@ -9,7 +9,7 @@ import numpy as np
 import torch
 
 from splt_bench.agents.history import StepHistory
-from splt_bench.core.agents import BatchAction
+from splt_bench.core.agents import UNDISCOUNTED, BatchAction
 from splt_bench.data.reference import expert_return
 from splt_bench.tasks.spec import TaskSpec
 
@@ -26,6 +26,7 @@ class ContextAgent:
         self.history = history or model.cfg.history
         self.steps = StepHistory(0, 0)
         self.rtg: list[list[float]] = []
+        self.prediction_terms = UNDISCOUNTED     # DT's return-to-go: undiscounted, to the end
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
         from splt_bench.tasks.registry import action_space
@@ -54,10 +55,11 @@ class ContextAgent:
                     np.array([self.rtg[s][-k:] for s in group], np.float32))
             actions[group] = np.clip(self.model.act(context).numpy(), self.low, self.high)
         self.steps.add_actions(actions, slots)
-        predicted = None
+        predicted, trace = None, None
         if self.target is not None:
             predicted = np.array([self.rtg[s][-1] if live[s] else np.nan for s in range(n)])
-        return BatchAction(actions, predicted)
+            trace = {"target": predicted}
+        return BatchAction(actions, predicted, trace=trace)
 
 
 def from_checkpoint(model: torch.nn.Module, meta: dict[str, Any], spec: TaskSpec,

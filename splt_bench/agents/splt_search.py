@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from splt_bench.agents.history import StepHistory
-from splt_bench.core.agents import BatchAction
+from splt_bench.core.agents import BatchAction, PredictionTerms
 from splt_bench.models.latents import enumerate_latents, pair_indices
 from splt_bench.models.sequence import StepDecoder
 from splt_bench.models.splt import SPLT
@@ -110,10 +110,12 @@ def _context(decoder: StepDecoder, obs_n: torch.Tensor, act_n: torch.Tensor) -> 
 
 @torch.inference_mode()
 def plan(model: SPLT, obs: torch.Tensor, act: torch.Tensor, horizon: int, agg: str = "min",
-         cached: bool = True) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+         cached: bool = True) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor,
+                                       dict[str, np.ndarray]]:
     """Plan for N episodes from raw contexts obs (N, k, obs_dim) and act (N, k - 1, act_dim).
 
-    Returns (first actions (N, act_dim), chosen returns (N,), all returns (N, C_w, C_pi)).
+    Returns (first actions (N, act_dim), chosen returns (N,), all returns (N, C_w, C_pi),
+    the plan's trace: :func:`plan_trace`).
     """
     cfg, nm = model.cfg, model.norm
     pol, world = model.policy_decoder, model.world_decoder
@@ -157,7 +159,26 @@ def plan(model: SPLT, obs: torch.Tensor, act: torch.Tensor, horizon: int, agg: s
     best, score = select(returns, agg)
     # the first action depends on the policy latent only: take it from world latent 0
     actions = candidate_grid(first_action, n, c_w, c_pi)
-    return actions[torch.arange(n), 0, best], score, returns
+    return (actions[torch.arange(n), 0, best], score, returns,
+            plan_trace(returns, actions, best))
+
+
+def plan_trace(returns: torch.Tensor, actions: torch.Tensor, best: torch.Tensor
+               ) -> dict[str, np.ndarray]:
+    """Per-decision facts of a plan: returns R (N, n_world, n_policy), first actions
+    (N, n_world, n_policy, act_dim) and the chosen policy latents (N,) -> name -> (N,)."""
+    rows = returns[torch.arange(len(best)), :, best]                 # (N, n_world) chosen row
+    facts = {"chosen_min": rows.min(1).values, "chosen_max": rows.max(1).values,
+             "chosen_mean": rows.mean(1)}
+    facts["world_spread"] = facts["chosen_max"] - facts["chosen_min"]
+    picks = {}
+    for how in ("min", "max", "mean"):
+        picks[how], facts[f"best_{how}"] = select(returns, how)
+    first = actions[:, 0]                                            # (N, n_policy, act_dim)
+    n = torch.arange(len(best))
+    differ = (first[n, picks["min"]] - first[n, picks["max"]]).abs().amax(-1) > 1e-6
+    facts["min_max_disagree"] = differ.float()
+    return {k: v.double().numpy() for k, v in facts.items()}
 
 
 def candidate_grid(values: torch.Tensor, n: int, n_world: int, n_policy: int) -> torch.Tensor:
@@ -187,6 +208,8 @@ class SPLTAgent:
             raise ValueError(f"history {self.history} + horizon {self.horizon} exceed the "
                              f"model's block of {model.cfg.block_size // 2} steps")
         self.steps = StepHistory(0, 0)
+        # R_ij: discounted rewards over the horizon plus the discounted value beyond it
+        self.prediction_terms = PredictionTerms(model.cfg.gamma, self.horizon, bootstrap=True)
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
         from splt_bench.tasks.registry import action_space
@@ -200,15 +223,18 @@ class SPLTAgent:
         n = len(self.steps.obs)
         actions = np.zeros((n, len(self.low)), np.float32)
         predicted = np.full(n, np.nan)
+        trace: dict[str, np.ndarray] = {}
         slots = np.flatnonzero(live)
         self.steps.add_observations(observations, slots)
         for t, group, obs, act in self.steps.contexts(slots, self.history):
             h = min(self.horizon, self.max_steps - (t - 1))
-            a, r, _ = plan(self.model, obs, act, h, self.agg, self.cached)
+            a, r, _, facts = plan(self.model, obs, act, h, self.agg, self.cached)
             a = np.clip(a.numpy(), self.low, self.high)
             actions[group], predicted[group] = a, r.numpy()
+            for name, values in facts.items():
+                trace.setdefault(name, np.full(n, np.nan))[group] = values
         self.steps.add_actions(actions, slots)
-        return BatchAction(actions, predicted)
+        return BatchAction(actions, predicted, trace=trace)
 
 
 def from_checkpoint(model, meta: dict[str, Any], spec: TaskSpec,

@@ -28,7 +28,7 @@ import numpy as np
 import torch
 
 from splt_bench.agents.history import StepHistory
-from splt_bench.core.agents import BatchAction
+from splt_bench.core.agents import BatchAction, PredictionTerms
 from splt_bench.models.gpt import KVCache, PrefixKVCache
 from splt_bench.models.tt import TT
 from splt_bench.tasks.spec import TaskSpec
@@ -99,8 +99,8 @@ class _Decoder:
 def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
               generator: torch.Generator, shared_prefix: bool = True
               ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    """Context token ids (N, L) -> first action bins (N, act_dim), the best beam's value (N,)
-    and the best beam's predicted value of its first transition (N,).
+    """Context token ids (N, L) -> first action bins (N, act_dim), the kept beams' values
+    (N, width), best first, and the best beam's predicted value of its first transition (N,).
 
     ``shared_prefix`` keeps the context's keys once per episode (:class:`PrefixKVCache`);
     False copies them into every beam row (the plain cache; same results, slower).
@@ -144,7 +144,7 @@ def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
             for dim in obs_dims:
                 dec.sample(dim, k=cfg.k_obs, greedy=cfg.k_obs == 1)
     best = first.view(n, width, -1)[:, 0]                               # topk is sorted
-    return best, values[:, 0], first_value.view(n, width)[:, 0]
+    return best, values, first_value.view(n, width)[:, 0]
 
 
 class TTAgent:
@@ -163,6 +163,8 @@ class TTAgent:
         self.cfg = BeamConfig(beam_width=beam_width, n_expand=n_expand, horizon=horizon,
                               **extra)
         self.history = history or model.cfg.history
+        # a beam's value: discounted rewards over the horizon plus the discounted value beyond
+        self.prediction_terms = PredictionTerms(model.cfg.gamma, horizon, bootstrap=True)
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
         from splt_bench.tasks.registry import action_space
@@ -186,6 +188,7 @@ class TTAgent:
         n = len(self.steps.obs)
         actions = np.zeros((n, mc.act_dim), np.float32)
         predicted = np.full(n, np.nan)
+        trace = {"beam_value": np.full(n, np.nan), "beam_spread": np.full(n, np.nan)}
         slots = np.flatnonzero(live)
         self.steps.add_observations(observations, slots)
         # t observations seen (t - 1 transitions done); the context is the last k transitions
@@ -206,9 +209,10 @@ class TTAgent:
             dims = torch.arange(mc.obs_dim, mc.obs_dim + mc.act_dim).expand_as(bins)
             raw = self.model.discretiser.decode(bins, dims).numpy()
             actions[group] = np.clip(raw, self.low, self.high)
-            predicted[group] = value.numpy()
+            predicted[group] = trace["beam_value"][group] = value[:, 0].numpy()
+            trace["beam_spread"][group] = (value[:, 0] - value[:, -1]).numpy()
         self.steps.add_actions(actions, slots)
-        return BatchAction(actions, predicted)
+        return BatchAction(actions, predicted, trace=trace)
 
 
 def from_checkpoint(model, meta: dict[str, Any], spec: TaskSpec,

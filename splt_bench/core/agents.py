@@ -24,13 +24,77 @@ class Agent(Protocol):
     """What ``splt-bench score --agent module:factory`` expects from ``factory(**params)``.
 
     ``act`` returns an action of the task's action shape, or ``(action, info)`` where ``info``
-    may hold ``predicted_return`` (the agent's own estimate of the episode return; the harness
-    uses the one from the first step for the optimism gap).
+    may hold ``predicted_return`` (the agent's own estimate of the return from this decision on,
+    on the terms of its ``prediction_terms`` attribute, a :class:`PredictionTerms` or a dict of
+    its fields; without one: the undiscounted return to the episode's end) and ``trace``, a dict
+    of up to 16 named numbers about the decision (written by ``score --trace``; their per-episode
+    means go into the results).
     """
 
     def reset(self, task: TaskSpec, seed: int) -> None: ...
 
     def act(self, observation: np.ndarray) -> Any: ...
+
+
+@dataclass(frozen=True)
+class PredictionTerms:
+    """What an agent's ``predicted_return`` at decision t claims to be, so that the harness can
+    compute its realised counterpart from the episode's rewards r_t, r_{t+1}, ..., r_{T-1}:
+
+        realised_t = sum_{k=0}^{L-1} discount^k r_{t+k},   L = T - t   if horizon is None or
+                                                              bootstrap, else min(horizon, T - t)
+
+    ``bootstrap`` means the prediction adds a value estimate for what lies beyond the horizon
+    (SPLT, TT), so it claims the whole discounted future; without it, only the next ``horizon``
+    rewards. The realised sum stops where the episode does (a crash, the goal or the time limit).
+    """
+
+    discount: float = 1.0          # in (0, 1]
+    horizon: int | None = None     # decisions the prediction covers; None: to the episode's end
+    bootstrap: bool = False
+
+    def steps_covered(self, left: int) -> int:
+        """L above, for a decision with ``left`` steps to the episode's end."""
+        return left if self.horizon is None or self.bootstrap else min(self.horizon, left)
+
+
+UNDISCOUNTED = PredictionTerms()
+MAX_TRACE_COLUMNS = 16
+TRACE_NAME_CHARS = set("abcdefghijklmnopqrstuvwxyz0123456789_")
+
+
+def prediction_terms(raw: Any) -> PredictionTerms:
+    """An agent's declared ``prediction_terms`` (a PredictionTerms, a dict or None), checked;
+    ValueError says what is wrong."""
+    if raw is None:
+        return UNDISCOUNTED
+    if isinstance(raw, PredictionTerms):
+        raw = {"discount": raw.discount, "horizon": raw.horizon, "bootstrap": raw.bootstrap}
+    if not isinstance(raw, Mapping) or not set(raw) <= {"discount", "horizon", "bootstrap"}:
+        raise ValueError("prediction_terms should be a PredictionTerms or a dict of discount, "
+                         "horizon and bootstrap")
+    discount, horizon = raw.get("discount", 1.0), raw.get("horizon")
+    bootstrap = raw.get("bootstrap", False)
+    if isinstance(discount, bool) or not isinstance(discount, int | float) or not (
+            0.0 < float(discount) <= 1.0):
+        raise ValueError(f"prediction_terms discount = {discount!r} should be in (0, 1]")
+    if horizon is not None and (isinstance(horizon, bool) or not isinstance(
+            horizon, int | np.integer) or not 1 <= horizon <= 1_000_000):
+        raise ValueError(f"prediction_terms horizon = {horizon!r} should be None or an "
+                         "integer in [1, 1000000]")
+    if not isinstance(bootstrap, bool):
+        raise ValueError(f"prediction_terms bootstrap = {bootstrap!r} should be true or false")
+    return PredictionTerms(float(discount), None if horizon is None else int(horizon),
+                           bootstrap)
+
+
+def trace_name(name: Any) -> str:
+    """A trace column's name, checked: 1-40 characters of a-z, 0-9 and _, starting a-z."""
+    if not (isinstance(name, str) and 1 <= len(name) <= 40 and set(name) <= TRACE_NAME_CHARS
+            and name[0].isalpha()):
+        raise ValueError(f"trace name {str(name)[:50]!r} should be 1-40 characters of a-z, 0-9 "
+                         "and _, starting with a letter")
+    return name
 
 
 @dataclass
@@ -39,6 +103,7 @@ class BatchAction:
     predicted_return: np.ndarray | None = None        # (N,), NaN where unknown
     failures: dict[int, str] = field(default_factory=dict)   # slot -> reason
     lost: set[int] = field(default_factory=set)       # slots to run again from reset
+    trace: dict[str, np.ndarray] | None = None        # name -> (N,) per-decision facts, NaN
 
 
 class BatchAgent(Protocol):
@@ -88,17 +153,34 @@ def nonfinite(action: np.ndarray) -> str | None:
     return None if np.all(np.isfinite(action)) else f"action is not finite: {action.tolist()}"
 
 
-def split_output(out: Any) -> tuple[Any, float]:
-    """``act``'s return value as (raw action, predicted return or NaN)."""
+def split_output(out: Any) -> tuple[Any, float, dict[str, float]]:
+    """``act``'s return value as (raw action, predicted return or NaN, trace)."""
     raw, info = (out if isinstance(out, tuple) and len(out) == 2
                  and isinstance(out[1], Mapping) else (out, {}))
-    predicted = info.get("predicted_return")
-    if predicted is None:
-        return raw, float("nan")
+    return raw, _number(info.get("predicted_return"), "predicted_return"), _trace(
+        info.get("trace"))
+
+
+def _number(value: Any, what: str) -> float:
+    if value is None:
+        return float("nan")
+    if isinstance(value, bool):
+        raise BadAction(f"{what} {value!r} is not a number")
     try:
-        return raw, float(predicted)
+        return float(value)
     except (TypeError, ValueError, OverflowError):
-        raise BadAction(f"predicted_return {type(predicted).__name__} is not a number") from None
+        raise BadAction(f"{what} {type(value).__name__} is not a number") from None
+
+
+def _trace(trace: Any) -> dict[str, float]:
+    if trace is None:
+        return {}
+    if not isinstance(trace, Mapping) or len(trace) > MAX_TRACE_COLUMNS:
+        raise BadAction(f"trace should be a dict of at most {MAX_TRACE_COLUMNS} names -> numbers")
+    try:
+        return {trace_name(k): _number(v, f"trace value {k!r}") for k, v in trace.items()}
+    except ValueError as e:
+        raise BadAction(str(e)) from None
 
 
 class PerEpisodeAgents:
@@ -115,6 +197,7 @@ class PerEpisodeAgents:
         self.factory, self.before = factory, before
         self.agents: list[Agent | None] = []
         self.action_dim = 0
+        self.prediction_terms: Any = None   # the first agent's (read by the harness at reset)
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> dict[int, str]:
         self.action_dim = task.action_dim
@@ -127,21 +210,28 @@ class PerEpisodeAgents:
             except (Exception, SystemExit) as e:
                 agent, failures[slot] = None, describe_exception(e)
             self.agents.append(agent)
+            if slot == 0 and agent is not None:
+                self.prediction_terms = getattr(agent, "prediction_terms", None)
         return failures
 
     def act_batch(self, observations: np.ndarray, live: np.ndarray) -> BatchAction:
         n = len(self.agents)
         actions = np.zeros((n, self.action_dim))
         predicted = np.full(n, np.nan)
+        trace: dict[str, np.ndarray] = {}
         failures: dict[int, str] = {}
         for slot in np.flatnonzero(live):
             self.before(int(slot))
             try:
-                raw, predicted[slot] = split_output(self.agents[slot].act(
+                raw, predicted[slot], facts = split_output(self.agents[slot].act(
                     observations[slot].copy()))
                 actions[slot] = coerce_action(raw, self.action_dim)
+                for name, value in facts.items():
+                    if name not in trace and len(trace) == MAX_TRACE_COLUMNS:
+                        raise BadAction(f"more than {MAX_TRACE_COLUMNS} trace names")
+                    trace.setdefault(name, np.full(n, np.nan))[slot] = value
             except BadAction as e:
                 failures[int(slot)] = f"agent returned a bad action: {e}"
             except (Exception, SystemExit) as e:
                 failures[int(slot)] = f"agent raised {describe_exception(e)}"
-        return BatchAction(actions, predicted, failures)
+        return BatchAction(actions, predicted, failures, trace=trace or None)

@@ -6,8 +6,8 @@ import platform
 from importlib import metadata
 
 __version__ = "0.1.0"
-SCORING_VERSION = "splt-1"        # how raw episode facts become metrics (harness.metrics)
-RESULTS_SCHEMA_VERSION = "2.0"    # results.schema.json
+SCORING_VERSION = "splt-2"        # how raw episode facts become metrics (harness.metrics)
+RESULTS_SCHEMA_VERSION = "2.1"    # results.schema.json
 LIBRARIES = ("splt-bench", "numpy", "pyarrow", "gymnasium", "torch", "highway-env", "libsumo")
 
 

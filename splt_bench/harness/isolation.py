@@ -35,7 +35,12 @@ import numpy as np
 
 from splt_bench.agents.loader import LoadedAgent, is_user_agent, parse_agent
 from splt_bench.agents.loader import load_agent as build_agent
-from splt_bench.core.agents import BatchAction, PerEpisodeAgents, describe_exception
+from splt_bench.core.agents import (
+    BatchAction,
+    PerEpisodeAgents,
+    PredictionTerms,
+    describe_exception,
+)
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.tasks.spec import TaskSpec
 
@@ -237,6 +242,7 @@ class IsolatedAgent:
         self.lost_at_reset: set[int] = set()
         self.pending: list[dict[str, Any]] = []
         self.n = 0
+        self.prediction_terms: Any = None   # as the worker's agent declares it (checked later)
 
     def _start(self) -> _Worker:
         from splt_bench.core.errors import AgentSpecError
@@ -272,6 +278,7 @@ class IsolatedAgent:
                                                       self.worker else None,
                                                       list(range(self.n)))
             return failures
+        self.prediction_terms = reply.get("prediction_terms")
         return {int(k): str(v) for k, v in dict(reply.get("failures", {})).items()}
 
     def observe_batch(self, rewards: np.ndarray, live: np.ndarray) -> None:
@@ -293,6 +300,7 @@ class IsolatedAgent:
                                    self.step_timeout if self.per_episode else None)
             actions = np.asarray(reply["actions"], np.float64)
             predicted = reply.get("predicted")
+            trace = reply.get("trace")
             failures = {int(k): str(v)[:300] for k, v in dict(reply.get("failures", {})).items()}
         except WorkerError as e:
             return BatchAction(blank, failures=dict.fromkeys(live_slots, f"agent raised {e}"))
@@ -301,7 +309,7 @@ class IsolatedAgent:
             return BatchAction(blank, failures=failures, lost=lost)
         return BatchAction(actions, None if predicted is None else np.asarray(predicted,
                                                                                  np.float64),
-                           failures)
+                           failures, trace=trace)
 
     def close(self) -> None:
         if self.worker is not None:
@@ -324,7 +332,8 @@ def serve(rx: int, tx: int) -> None:
             if op == "load":
                 agent, spec, reply = _load(msg, tx)
             elif op == "reset":
-                reply = {"failures": agent.reset_batch(spec, msg["seeds"]) or {}}
+                reply = {"failures": agent.reset_batch(spec, msg["seeds"]) or {},
+                         "prediction_terms": _terms(getattr(agent, "prediction_terms", None))}
             elif op == "act":
                 for obs in msg["observe"]:
                     agent.observe_batch(obs["rewards"], obs["live"])
@@ -333,7 +342,9 @@ def serve(rx: int, tx: int) -> None:
                 reply = {"actions": np.asarray(out.actions, np.float64),
                          "predicted": None if predicted is None else np.asarray(predicted,
                                                                                 np.float64),
-                         "failures": {str(k): v for k, v in out.failures.items()}}
+                         "failures": {str(k): v for k, v in out.failures.items()},
+                         "trace": None if out.trace is None else {
+                             str(k): np.asarray(v, np.float64) for k, v in out.trace.items()}}
             else:
                 reply = {"error": f"unknown request {op!r}"}
         except SpltBenchError as e:
@@ -341,6 +352,18 @@ def serve(rx: int, tx: int) -> None:
         except (Exception, SystemExit) as e:
             reply = {"error": describe_exception(e)}
         _write(tx, reply)
+
+
+def _terms(terms: Any) -> Any:
+    """Prediction terms as plain data for the pipe (checked on the harness's side)."""
+    if isinstance(terms, PredictionTerms):
+        return {"discount": terms.discount, "horizon": terms.horizon,
+                "bootstrap": terms.bootstrap}
+    if isinstance(terms, dict):
+        plain = (bool, int, float, type(None))
+        return {str(k)[:40]: v.item() if isinstance(v, np.generic) else v if isinstance(
+            v, plain) else repr(v)[:50] for k, v in list(terms.items())[:8]}
+    return None if terms is None else repr(terms)[:100]
 
 
 def load_agent(text: str, spec: TaskSpec, step_timeout: float = 30.0, isolate: bool = True,

@@ -62,7 +62,10 @@ DEFINITIONS = {
     "collisions_per_km": "all collisions (an agent failure counts as one) over all km driven",
     "infractions_per_km": "all infractions (red light, lane departure, speeding, ...) over all "
                           "km driven",
-    "optimism_gap": "mean of (the agent's predicted return at the first step - realised return)",
+    "optimism_gap": "mean over every decision of (the agent's predicted return - its realised "
+                    "counterpart on the agent's declared terms: discount, horizon, bootstrap); "
+                    "- for results scored before splt-2, which recorded no per-decision "
+                    "predictions",
 }
 
 
@@ -317,8 +320,9 @@ def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     import matplotlib.pyplot as plt
 
     labels = [_plot_label(row.label) for row in rows]
-    plotted = list(dict.fromkeys([*headline(task), "success_rate", "driving_score",
-                                  "optimism_gap"]))[:4]
+    plotted = [k for k in dict.fromkeys([*headline(task), "success_rate", "driving_score",
+                                         "optimism_gap"])
+               if any(row.stats(k)["mean"] is not None for row in rows)][:4]
     fig, axes = plt.subplots(1, len(plotted), figsize=(4 * len(plotted), 0.5 * len(rows) + 2))
     for ax, key in zip(axes, plotted, strict=True):
         header = next(h for k, h, _ in COLUMNS if k == key)

@@ -1,7 +1,8 @@
 """Metrics: pure functions from an episode's raw facts to the numbers people compare.
 
-Scoring version ``splt-1`` (the only one this splt-bench computes; results files name it and
-``splt-bench rescore`` brings older files to it). Per episode (:func:`derive_episode`):
+Scoring version ``splt-2`` (the only one this splt-bench computes; results files name it,
+``splt-bench rescore`` brings older files to it, and ``splt-1`` files are read by upgrading them
+in memory: ``splt-2`` changed the optimism gap only). Per episode (:func:`derive_episode`):
 
 * return: the sum of the task's rewards; an episode that ends in an **agent failure** (exception,
   bad action, timeout, exit) gets the task's event penalty on top, as if it had crashed;
@@ -19,10 +20,19 @@ success, and stays visible under ``failures``.
 Per run (:func:`summarize`): mean, std (ddof 1) and a 95 % interval per metric. Intervals are
 Wilson for the success rate and percentile bootstrap (episodes resampled, fixed seed) for the
 bounded metrics (route completion, driving score) and the per-km rates, so they stay inside the
-metric's range; a normal interval for return, speed and the optimism gap. Per-km rates are pooled
-(total count over total km driven, as in Leaderboard 2.0; Leaderboard 1.0's sum of per-route
-rates is a known bug). The optimism gap is the mean of (predicted return at the first step -
-realised return) over the episodes where the agent reported a prediction.
+metric's range; a normal interval for return and speed, and a bootstrap over episodes for the
+optimism gap. Per-km rates are pooled (total count over total km driven, as in Leaderboard 2.0;
+Leaderboard 1.0's sum of per-route rates is a known bug).
+
+The optimism gap (calibrated, ``splt-2``): at every decision t where the agent reported a
+``predicted_return``, the harness computes the realised counterpart on the agent's declared terms
+(:class:`~splt_bench.core.agents.PredictionTerms`: discount, horizon, bootstrap) from the
+episode's own rewards (:func:`splt_bench.rollout.realised_returns`), and the gap is the mean
+of (predicted - realised) over all such decisions of a run, pooled over its episodes. It is in
+the units of the agent's prediction (a discounted return for SPLT and TT, the return-to-go for
+DT), so its sign means what it says: positive = the agent expected more than it got. Episodes
+store the decision count and the two means (``prediction``); ``trace`` holds the per-episode
+means of the agent's per-decision facts.
 
 Across training seeds (:func:`across_seeds`): mean +- std (ddof 1) of the runs' values and a
 95 % percentile bootstrap interval stratified by seed (each run's episodes resampled within the
@@ -54,11 +64,11 @@ METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
     "driving_score": ("driving_score", "mean", (0.0, 100.0)),
     "collisions_per_km": ("collisions", "pooled", None),
     "infractions_per_km": ("infraction_count", "pooled", None),
-    "optimism_gap": ("optimism_gap", "mean", None),
+    "optimism_gap": ("optimism_gap", "per_decision", None),
 }
 RAW_KEYS = ("seed", "length", "reward_sum", "terminated", "truncated", "km", "progress_m",
             "route_length_m", "goal_reached", "events", "clipped_actions", "predicted_return",
-            "failure")
+            "prediction", "trace", "failure")
 DERIVED_KEYS = ("return", "success", "route_completion", "driving_score", "speed",
                 "collisions", "infractions")
 
@@ -117,10 +127,18 @@ def _field(episodes: Sequence[dict[str, Any]], name: str) -> np.ndarray:
         return np.array([100.0 * e["success"] for e in episodes])
     if name == "infraction_count":
         return np.array([float(sum(e["infractions"].values())) for e in episodes])
-    if name == "optimism_gap":
-        return np.array([e["predicted_return"] - e["return"] for e in episodes
-                         if e["predicted_return"] is not None], np.float64)
+    if name == "optimism_gap":       # per episode: the sum of its decisions' gaps
+        return np.array([p["decisions"] * (p["predicted_mean"] - p["realised_mean"])
+                         for e in episodes if (p := e["prediction"]) is not None], np.float64)
+    if name == "decisions":          # and its weight
+        return np.array([e["prediction"]["decisions"] for e in episodes
+                         if e["prediction"] is not None], np.float64)
     return np.array([float(e[name]) for e in episodes], np.float64)
+
+
+def _weights(episodes: Sequence[dict[str, Any]], how: str) -> np.ndarray:
+    """What a pooled metric divides by: km driven, or decisions with a prediction."""
+    return _field(episodes, "decisions" if how == "per_decision" else "km")
 
 
 def _stat(values: np.ndarray, km: np.ndarray, how: str) -> float | None:
@@ -128,6 +146,8 @@ def _stat(values: np.ndarray, km: np.ndarray, how: str) -> float | None:
         return None
     if how == "pooled":
         return float(values.sum()) / max(float(km.sum()), MIN_KM)
+    if how == "per_decision":
+        return float(values.sum()) / float(km.sum())
     return float(values.mean())
 
 
@@ -150,6 +170,8 @@ def _bootstrap(runs: Sequence[tuple[np.ndarray, np.ndarray]], how: str) -> tuple
         idx = rng.integers(0, len(values), size=(BOOTSTRAP, len(values)))
         if how == "pooled":
             total += values[idx].sum(1) / np.maximum(km[idx].sum(1), MIN_KM)
+        elif how == "per_decision":
+            total += values[idx].sum(1) / km[idx].sum(1)
         else:
             total += values[idx].mean(1)
     total /= len(runs)
@@ -160,17 +182,17 @@ def _bootstrap(runs: Sequence[tuple[np.ndarray, np.ndarray]], how: str) -> tuple
 def metric_summary(key: str, episodes: Sequence[dict[str, Any]]) -> dict[str, float | None]:
     """mean, std, ci95_low, ci95_high of one summary metric over one run's episodes."""
     name, how, _ = METRICS[key]
-    values, km = _field(episodes, name), _field(episodes, "km")
+    values, km = _field(episodes, name), _weights(episodes, how)
     mean = _stat(values, km, how)
     out: dict[str, float | None] = {"mean": mean, "std": None, "ci95_low": None,
                                     "ci95_high": None}
     if mean is None:
         return out
-    if how != "pooled" and len(values) > 1:
+    if how in ("mean", "rate") and len(values) > 1:
         out["std"] = float(values.std(ddof=1))
     if how == "rate":
         out["ci95_low"], out["ci95_high"] = wilson(float(values.sum()) / 100.0, len(values))
-    elif how == "pooled" or (METRICS[key][2] is not None and len(values) > 1):
+    elif how in ("pooled", "per_decision") or (METRICS[key][2] is not None and len(values) > 1):
         out["ci95_low"], out["ci95_high"] = _bootstrap([(values, km)], how)
     elif len(values) > 1:
         half = 1.96 * out["std"] / math.sqrt(len(values))
@@ -202,7 +224,18 @@ def summarize(episodes: Sequence[dict[str, Any]]) -> dict[str, Any]:
     summary["failures"] = {"count": sum(reasons.values()), "by_source": dict(sorted(
         by_source.items())), "reasons": dict(sorted(reasons.items()))}
     summary["clipped_actions"] = int(sum(e["clipped_actions"] for e in episodes))
+    summary["trace"] = trace_summary(episodes)
     return summary
+
+
+def trace_summary(episodes: Sequence[dict[str, Any]]) -> dict[str, dict[str, float]]:
+    """Per trace name: decisions reported and their mean, pooled over the episodes."""
+    out: dict[str, dict[str, float]] = {}
+    for name in sorted({k for e in episodes for k in e["trace"]}):
+        facts = [e["trace"][name] for e in episodes if name in e["trace"]]
+        n = sum(f["decisions"] for f in facts)
+        out[name] = {"decisions": n, "mean": sum(f["decisions"] * f["mean"] for f in facts) / n}
+    return out
 
 
 def across_seeds(key: str, runs: Sequence[Sequence[dict[str, Any]]]
@@ -210,7 +243,7 @@ def across_seeds(key: str, runs: Sequence[Sequence[dict[str, Any]]]
     """One metric over several runs (training seeds): mean, std of the runs' values, and the
     95 % bootstrap interval stratified by run."""
     name, how, _ = METRICS[key]
-    data = [(_field(eps, name), _field(eps, "km")) for eps in runs]
+    data = [(_field(eps, name), _weights(eps, how)) for eps in runs]
     data = [(v, k) for v, k in data if len(v)]
     values = [_stat(v, k, how) for v, k in data]
     if not values:

@@ -49,18 +49,20 @@ def legacy_raw(e: dict[str, Any], spec: TaskSpec) -> dict[str, Any]:
             "progress_m": float(e["route_completion"]) / 100.0 * route_length,
             "route_length_m": route_length, "goal_reached": goal, "events": events,
             "clipped_actions": int(e.get("clipped_actions", 0)),
-            "predicted_return": e["predicted_return"], "failure": failure}
+            "predicted_return": e["predicted_return"], "prediction": None, "trace": {},
+            "failure": failure}
 
 
 def rescore_results(results: dict[str, Any], where: str) -> dict[str, Any]:
     """The results under the current schema and scoring version."""
     spec = task_of(results, where)
     legacy = results.get("schema_version") == "1.0"
-    if not legacy and results.get("schema_version") != SCHEMA_VERSION:
+    if not legacy and results.get("schema_version") not in ("2.0", SCHEMA_VERSION):
         raise ResultsError(f"{where}: schema_version {results.get('schema_version')!r} is not "
-                           f"one this splt-bench reads (1.0, {SCHEMA_VERSION})")
+                           f"one this splt-bench reads (1.0, 2.0, {SCHEMA_VERSION})")
     try:
-        raws = [legacy_raw(e, spec) if legacy else e for e in results["episodes"]]
+        raws = [legacy_raw(e, spec) if legacy else {"prediction": None, "trace": {}, **e}
+                for e in results["episodes"]]
         episodes = [episode_record(raw, spec) for raw in raws]
     except (KeyError, TypeError, ValueError, AttributeError) as e:
         raise ResultsError(f"{where}: an episode record lacks or mangles a raw fact "
@@ -70,6 +72,7 @@ def rescore_results(results: dict[str, Any], where: str) -> dict[str, Any]:
     out.setdefault("task_options", {})
     out.setdefault("seed_split", "eval")
     out.setdefault("complete", True)
+    out.setdefault("prediction_terms", None)
     return out
 
 

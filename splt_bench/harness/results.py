@@ -76,19 +76,46 @@ def read_results(path: Path) -> dict[str, Any]:
     return results
 
 
-def load_results(path: Path) -> dict[str, Any]:
-    """A validated, consistent results file of the current schema and scoring version."""
+UPGRADABLE = ("2.0", "splt-1")    # read by upgrading in memory (see :func:`upgrade`)
 
-    results = read_results(path)
-    found = results.get("schema_version")
-    if found != RESULTS_SCHEMA_VERSION or results.get("scoring_version") != SCORING_VERSION:
-        raise ResultsError(f"{path}: schema {found!r}, scoring version "
-                           f"{results.get('scoring_version')!r}; this splt-bench reads "
-                           f"{RESULTS_SCHEMA_VERSION} / {SCORING_VERSION}: run `splt-bench rescore "
-                           f"{path}`")
+
+def load_results(path: Path) -> dict[str, Any]:
+    """A validated, consistent results file of the current schema and scoring version (or one
+    :func:`upgrade` brings to it in memory)."""
+
+    results = upgrade(read_results(path), str(path))
     validate(results, str(path))
     check_consistent(results, str(path))
     return results
+
+
+def upgrade(results: dict[str, Any], where: str) -> dict[str, Any]:
+    """Results of schema 2.0 / scoring ``splt-1`` under the current versions, in memory; the
+    file keeps its bytes. ``splt-2`` only redefined the optimism gap (per decision, on the
+    agent's terms), which ``splt-1`` files cannot have: they recorded no per-decision
+    predictions, so their gap is empty. Everything else is checked as stored."""
+    found = (results.get("schema_version"), results.get("scoring_version"))
+    if found == (RESULTS_SCHEMA_VERSION, SCORING_VERSION):
+        return results
+    if found != UPGRADABLE:
+        raise ResultsError(f"{where}: schema {found[0]!r}, scoring version {found[1]!r}; this "
+                           f"splt-bench reads {RESULTS_SCHEMA_VERSION} / {SCORING_VERSION} "
+                           f"(and {UPGRADABLE[0]} / {UPGRADABLE[1]}): run `splt-bench rescore "
+                           f"{where}`")
+    from splt_bench.harness.metrics import metric_summary
+
+    episodes, summary = results.get("episodes"), results.get("summary")
+    if not (isinstance(episodes, list) and all(isinstance(e, dict) for e in episodes)
+            and isinstance(summary, dict)):
+        raise ResultsError(f"{where}: fields 'episodes' and 'summary' should be a list of "
+                           "objects and an object")
+    episodes = [{**e, "prediction": None, "trace": {}} for e in episodes]
+    return {**results, "schema_version": RESULTS_SCHEMA_VERSION,
+            "scoring_version": SCORING_VERSION, "prediction_terms": None,
+            "upgraded_from": {"schema_version": found[0], "scoring_version": found[1]},
+            "episodes": episodes,
+            "summary": {**summary, "optimism_gap": metric_summary("optimism_gap", episodes),
+                        "trace": {}}}
 
 
 def task_of(results: dict[str, Any], where: str):

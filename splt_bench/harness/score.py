@@ -6,6 +6,7 @@ finished, with ``complete: false``, and then re-raises, so the command exits non
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from pathlib import Path
@@ -14,6 +15,7 @@ from typing import Any
 from tqdm import tqdm
 
 from splt_bench.agents.loader import LoadedAgent
+from splt_bench.core.agents import UNDISCOUNTED, PredictionTerms
 from splt_bench.core.errors import OptionsError, SpltBenchError
 from splt_bench.core.io import atomic_write_json
 from splt_bench.core.versions import RESULTS_SCHEMA_VERSION as SCHEMA_VERSION
@@ -21,6 +23,7 @@ from splt_bench.core.versions import SCORING_VERSION, __version__, library_versi
 from splt_bench.harness.isolation import load_agent
 from splt_bench.harness.metrics import episode_record, summarize
 from splt_bench.harness.results import validate
+from splt_bench.harness.trace import trace_path, write_trace
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec
@@ -90,6 +93,7 @@ def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: s
                  records: list[EpisodeRecord], complete: bool, wall: float,
                  overrides: dict[str, Any] | None = None) -> dict[str, Any]:
     overrides = overrides or {}
+    terms = run_terms(records)
     episodes = [episode_record(r.raw(), spec) for r in records]
     results = {
         "schema_version": SCHEMA_VERSION,
@@ -107,6 +111,7 @@ def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: s
         "complete": complete,
         "scoring_version": SCORING_VERSION,
         "libraries": library_versions(),
+        "prediction_terms": dataclasses.asdict(terms),
         "wall_time_s": round(wall, 3),
         "episodes": episodes,
         "summary": summarize(episodes) if episodes else None,
@@ -114,15 +119,24 @@ def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: s
     return results
 
 
+def run_terms(records: list[EpisodeRecord]) -> PredictionTerms:
+    """The prediction terms the agent declared (checked by the runner at reset)."""
+    return next((r.prediction_terms for r in records if r.prediction_terms is not None),
+                UNDISCOUNTED)
+
+
 def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
           seed_slice: str | None = None, out: Path | None = None, batch_size: int = 256,
           step_timeout: float = 30.0, progress: bool = True, split: str = "eval",
           isolate: bool = True, overrides: dict[str, Any] | None = None,
-          memory_gb: float | None = None, task_options: dict[str, Any] | None = None
-          ) -> dict[str, Any]:
+          memory_gb: float | None = None, task_options: dict[str, Any] | None = None,
+          trace: bool = False) -> dict[str, Any]:
     """Score an agent; returns the results dict (also written to ``out`` when given).
-    ``task_options`` set the task's dial (recorded in the results; default values are not)."""
+    ``task_options`` set the task's dial (recorded in the results; default values are not).
+    ``trace`` also writes the per-decision trace beside ``out`` (:mod:`.trace`)."""
     check_run_options(step_timeout, batch_size)
+    if trace and out is None:
+        raise OptionsError("--trace needs --out (the trace file goes beside the results)")
     spec = get_spec(task_id).with_options(task_options)
     seeds = eval_seeds(spec, episodes, seed_slice, split)
     loaded = agent if isinstance(agent, LoadedAgent) else load_agent(
@@ -134,6 +148,9 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
         results = results_dict(spec, loaded, seeds if complete else [r.seed for r in records],
                                split, records, complete, time.perf_counter() - started,
                                overrides)
+        if records and trace and complete:
+            results["trace_file"] = write_trace(trace_path(Path(out)), records,
+                                                run_terms(records))
         if records:
             validate(results, f"results of {loaded.spec}")
             if out is not None:

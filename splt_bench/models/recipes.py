@@ -11,10 +11,12 @@ from typing import Any
 
 import numpy as np
 
+from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.versions import __version__
 from splt_bench.data import load
 from splt_bench.models import registry
-from splt_bench.models.train import finished_run, train
+from splt_bench.models.config import TrainConfig
+from splt_bench.models.train import Evaluate, finished_run, train
 from splt_bench.tasks.registry import get_spec
 
 
@@ -25,14 +27,31 @@ def model_config(kind: str, task_id: str, obs_dim: int, act_dim: int,
     return cfg_cls(obs_dim=obs_dim, act_dim=act_dim, **{**defaults, **overrides})
 
 
+def task_recipe(spec, kind: str, recipe: str, overrides: dict[str, Any], base: TrainConfig
+                ) -> tuple[dict[str, Any], TrainConfig]:
+    """A recipe with the task's ``[recipes.<recipe>.<kind>]`` settings on top: TrainConfig
+    fields change the optimisation, the others the model config."""
+    table = spec.recipe_overrides.get(recipe, {}).get(kind, {})
+    train_fields = {f.name for f in dataclasses.fields(TrainConfig)} - {"seed", "extra"}
+    try:
+        base = dataclasses.replace(base, **{k: v for k, v in table.items() if k in train_fields})
+    except TypeError as e:
+        raise SpltBenchError(f"{spec.id}: recipes.{recipe}.{kind}: {e}") from None
+    return {**overrides, **{k: v for k, v in table.items() if k not in train_fields}}, base
+
+
 def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu",
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
-        progress: bool = True) -> dict[str, Any]:
+        progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0
+        ) -> dict[str, Any]:
     """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
     its metadata with ``already_trained`` (before the windows are built)."""
     from splt_bench.models.checkpoint import build
 
     overrides, base = registry.recipe(kind, recipe)
+    dataset = load(dataset_path)
+    spec = get_spec(dataset.task_id)
+    overrides, base = task_recipe(spec, kind, recipe, overrides, base)
     changes: dict[str, Any] = {"seed": seed}
     if updates is not None:
         changes["updates"] = updates
@@ -41,8 +60,6 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
     if threads is not None:
         changes["threads"] = threads
     cfg = dataclasses.replace(base, **changes)
-    dataset = load(dataset_path)
-    spec = get_spec(dataset.task_id)
     mcfg = model_config(kind, spec.id, spec.obs_dim, spec.action_dim, overrides)
     import torch
 
@@ -64,4 +81,4 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
         model.fit_discretiser(windows)
     else:
         model.norm.set(dataset.stats(mcfg.gamma))
-    return train(model, kind, windows, cfg, out, meta, progress)
+    return train(model, kind, windows, cfg, out, meta, progress, evaluate, eval_every)

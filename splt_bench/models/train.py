@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import shutil
 import time
+from collections.abc import Callable
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -60,9 +61,29 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
     return done_meta
 
 
+Evaluate = Callable[[int, torch.nn.Module, dict[str, Any]], None]
+
+
+def _evaluate(evaluate: Evaluate, done: int, model: torch.nn.Module, meta: dict[str, Any]
+              ) -> None:
+    state = torch.get_rng_state()
+    model.eval()
+    try:
+        evaluate(done, model, meta)
+    finally:
+        model.train()
+        torch.set_rng_state(state)
+
+
 def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg: TrainConfig,
-          out: Path, meta: dict[str, Any], progress: bool = True) -> dict[str, Any]:
-    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``."""
+          out: Path, meta: dict[str, Any], progress: bool = True,
+          evaluate: Evaluate | None = None, eval_every: int = 0) -> dict[str, Any]:
+    """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``.
+
+    ``evaluate(updates_done, model, meta)`` is called every ``eval_every`` updates and after
+    the last one, with the model in eval mode; torch's global random state is restored after
+    it, so the weights are those of a run without evaluations.
+    """
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
@@ -100,6 +121,9 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
             bar.set_postfix(loss=f"{logs['loss']:.3f}", lr=f"{lr:.1e}")
         bar.update(1)
         done = update + 1
+        if evaluate is not None and eval_every and (done % eval_every == 0
+                                                    or done == cfg.updates):
+            _evaluate(evaluate, done, model, meta)
         if done % cfg.checkpoint_every == 0 and done < cfg.updates:
             checkpoint.save_training_state(out, done, model, optimiser, sampler, kind,
                                            _resume_identity(cfg), history)

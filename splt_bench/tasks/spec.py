@@ -98,6 +98,9 @@ class TaskSpec:
     model_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
     declared_inline: bool = False    # the spec itself carries [observation] and [models]
     dial: Dial | None = None
+    # [recipes.<recipe>.<kind>]: a training recipe's settings for this task (model size and
+    # optimisation fields), chosen from learning curves on the tuning seeds
+    recipe_overrides: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     options: dict[str, float] = field(default_factory=dict)   # task options (non-default only)
 
     @property
@@ -246,7 +249,7 @@ DECLARED = "declared"   # tasks/declared/<id>.toml: what a published spec does n
 def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str, Any]:
     """The spec's ``[observation]`` and ``[models]`` tables, or its declarations file's."""
     side = path.parent / DECLARED / f"{task_id}.toml"
-    inline = "observation" in raw or "models" in raw or "dial" in raw
+    inline = any(key in raw for key in ("observation", "models", "dial", "recipes"))
     if inline and side.exists():
         raise SpecError(f"{side}: {path} declares its observation and models itself; remove "
                         "one of the two")
@@ -260,8 +263,15 @@ def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str
     models = table.get("models", {})
     if not isinstance(models, dict) or not all(isinstance(v, dict) for v in models.values()):
         raise SpecError(f"{where}: field 'models' should be tables [models.<kind>]")
+    recipes = table.get("recipes", {})
+    if not isinstance(recipes, dict) or not all(
+            isinstance(r, dict) and all(isinstance(k, dict) for k in r.values())
+            for r in recipes.values()):
+        raise SpecError(f"{where}: field 'recipes' should be tables [recipes.<recipe>.<kind>]")
     return {"features": features, "model_defaults": {k: dict(v) for k, v in models.items()},
-            "declared_inline": inline, "dial": _dial(table.get("dial"), where)}
+            "declared_inline": inline, "dial": _dial(table.get("dial"), where),
+            "recipe_overrides": {r: {k: dict(v) for k, v in kinds.items()}
+                                 for r, kinds in recipes.items()}}
 
 
 def _dial(table: Any, path: Path) -> Dial | None:
