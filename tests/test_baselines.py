@@ -93,6 +93,23 @@ def test_dt_reports_its_target_and_follows_the_rewards(checkpoints):
     results = score("brake-or-go-v1", f"{folder}:target=0.5", 3, progress=False)
     assert results["agent"]["config"]["agent"]["target_return"] == pytest.approx(49.5)
     assert all(e["predicted_return"] == pytest.approx(49.5) for e in results["episodes"])
+    # its return-to-go is the target less the rewards so far: predicted - realised is the same
+    # at every decision, target - episode return, on undiscounted terms to the episode's end
+    assert results["prediction_terms"] == {"discount": 1.0, "horizon": None, "bootstrap": False}
+    eps = results["episodes"]
+    gap = sum(e["length"] * (49.5 - e["reward_sum"]) for e in eps) / sum(e["length"] for e in eps)
+    assert results["summary"]["optimism_gap"]["mean"] == pytest.approx(gap)
+    assert all(e["trace"]["target"]["mean"] == pytest.approx(e["prediction"]["predicted_mean"])
+               for e in eps)
+
+
+def test_tt_traces_its_beams(checkpoints):
+    results = score("brake-or-go-v1", f"{checkpoints['tt'][1]}:beam_width=8", 3, progress=False)
+    assert results["prediction_terms"]["bootstrap"] is True
+    for e in results["episodes"]:
+        t = e["trace"]
+        assert t["beam_value"]["mean"] == pytest.approx(e["prediction"]["predicted_mean"])
+        assert t["beam_spread"]["mean"] >= 0.0
 
 
 AGENTS = ["autopilot", "autopilot:z_p=0.4:noise=0.1", "random", "constant:action=-0.5",
