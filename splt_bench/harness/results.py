@@ -97,6 +97,9 @@ def upgrade(results: dict[str, Any], where: str) -> dict[str, Any]:
     found = (results.get("schema_version"), results.get("scoring_version"))
     if found == (RESULTS_SCHEMA_VERSION, SCORING_VERSION):
         return results
+    if found == (None, None):
+        raise ResultsError(f"{where}: not a results file (no schema_version or "
+                           "scoring_version)")
     if found != UPGRADABLE:
         raise ResultsError(f"{where}: schema {found[0]!r}, scoring version {found[1]!r}; this "
                            f"splt-bench reads {RESULTS_SCHEMA_VERSION} / {SCORING_VERSION} "
