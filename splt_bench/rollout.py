@@ -128,10 +128,8 @@ def realised_returns(rewards: np.ndarray, terms: PredictionTerms) -> np.ndarray:
     to_go = np.zeros(T + 1)              # discounted return from t to the end
     for t in range(T - 1, -1, -1):
         to_go[t] = rewards[t] + terms.discount * to_go[t + 1]
-    if terms.horizon is None or terms.bootstrap:
-        return to_go[:T]
-    end = np.minimum(np.arange(T) + terms.horizon, T)
-    return to_go[:T] - terms.discount ** (end - np.arange(T)) * to_go[end]
+    steps = terms.steps_covered(T - np.arange(T))      # L per decision
+    return to_go[:T] - terms.discount ** steps * to_go[np.arange(T) + steps]
 
 
 def decision_facts(rewards: np.ndarray, predictions: np.ndarray, trace: dict[str, np.ndarray],

@@ -53,9 +53,9 @@ class PredictionTerms:
     horizon: int | None = None     # decisions the prediction covers; None: to the episode's end
     bootstrap: bool = False
 
-    def steps_covered(self, left: int) -> int:
-        """L above, for a decision with ``left`` steps to the episode's end."""
-        return left if self.horizon is None or self.bootstrap else min(self.horizon, left)
+    def steps_covered(self, left: np.ndarray) -> np.ndarray:
+        """L above, for decisions with ``left`` steps to the episode's end (integer array)."""
+        return left if self.horizon is None or self.bootstrap else np.minimum(self.horizon, left)
 
 
 UNDISCOUNTED = PredictionTerms()
