@@ -99,12 +99,18 @@ class EpisodeRecord:
     def success(self) -> bool:
         return success(self.failure is not None, self.collisions, self.goal_reached)
 
+    def realised(self, terms: PredictionTerms | None = None) -> np.ndarray:
+        """(length,) the realised counterpart of each decision's prediction on ``terms`` (the
+        agent's own by default); zeros for an episode without per-step rewards."""
+        rewards = self.rewards if self.rewards is not None else np.zeros(self.length)
+        return realised_returns(np.asarray(rewards, np.float64),
+                                terms or self.prediction_terms or UNDISCOUNTED)
+
     def decisions(self) -> dict[str, Any]:
         """``prediction`` and ``trace`` of :func:`decision_facts` (empty without per-step data)."""
         if self.rewards is None or self.predictions is None:
             return {"prediction": None, "trace": {}}
-        return decision_facts(self.rewards, self.predictions, self.trace,
-                              self.prediction_terms or UNDISCOUNTED)
+        return decision_facts(self.realised(), self.predictions, self.trace)
 
     def raw(self) -> dict[str, Any]:
         """The episode's raw facts as stored in a results file."""
@@ -132,15 +138,14 @@ def realised_returns(rewards: np.ndarray, terms: PredictionTerms) -> np.ndarray:
     return to_go[:T] - terms.discount ** steps * to_go[np.arange(T) + steps]
 
 
-def decision_facts(rewards: np.ndarray, predictions: np.ndarray, trace: dict[str, np.ndarray],
-                   terms: PredictionTerms) -> dict[str, Any]:
+def decision_facts(realised: np.ndarray, predictions: np.ndarray, trace: dict[str, np.ndarray]
+                   ) -> dict[str, Any]:
     """An episode's per-decision raw facts for a results file: ``prediction`` (decisions with a
-    prediction, mean predicted, mean realised on ``terms``; None without any) and ``trace``
-    (per name: decisions reported and mean)."""
+    prediction, mean predicted, mean ``realised``; None without any) and ``trace`` (per name:
+    decisions reported and mean)."""
     known = np.isfinite(predictions)
     prediction = None
     if known.any():
-        realised = realised_returns(np.asarray(rewards, np.float64), terms)
         prediction = {"decisions": int(known.sum()),
                       "predicted_mean": float(predictions[known].mean()),
                       "realised_mean": float(realised[known].mean())}

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import dataclasses
 import json
 import os
 import resource
@@ -357,8 +358,7 @@ def serve(rx: int, tx: int) -> None:
 def _terms(terms: Any) -> Any:
     """Prediction terms as plain data for the pipe (checked on the harness's side)."""
     if isinstance(terms, PredictionTerms):
-        return {"discount": terms.discount, "horizon": terms.horizon,
-                "bootstrap": terms.bootstrap}
+        return dataclasses.asdict(terms)
     if isinstance(terms, dict):
         plain = (bool, int, float, type(None))
         return {str(k)[:40]: v.item() if isinstance(v, np.generic) else v if isinstance(

@@ -30,7 +30,7 @@ import pyarrow.parquet as pq
 from splt_bench.core.agents import MAX_TRACE_COLUMNS, PredictionTerms, trace_name
 from splt_bench.core.errors import ResultsError
 from splt_bench.core.io import atomic_write, sha256_file
-from splt_bench.rollout import EpisodeRecord, realised_returns
+from splt_bench.rollout import EpisodeRecord
 
 FIXED = ("episode", "seed", "step", "predicted", "realised")
 
@@ -46,13 +46,12 @@ def trace_table(records: list[EpisodeRecord], terms: PredictionTerms) -> pa.Tabl
     parts: dict[str, list[np.ndarray]] = {name: [] for name in (*FIXED, *names)}
     for k, r in enumerate(records):
         T = r.length
-        rewards = r.rewards if r.rewards is not None else np.zeros(T)
         predicted = r.predictions if r.predictions is not None else np.full(T, np.nan)
         parts["episode"].append(np.full(T, k, np.int32))
         parts["seed"].append(np.full(T, r.seed, np.int64))
         parts["step"].append(np.arange(T, dtype=np.int32))
         parts["predicted"].append(np.asarray(predicted, np.float64))
-        parts["realised"].append(realised_returns(np.asarray(rewards, np.float64), terms))
+        parts["realised"].append(r.realised(terms))
         for name in names:
             parts[name].append(np.asarray(r.trace.get(name, np.full(T, np.nan)), np.float64))
     return pa.table({name: np.concatenate(cols) if cols else np.zeros(0)
