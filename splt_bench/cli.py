@@ -418,13 +418,14 @@ def sweep_dial(
                                                      "seeds of one model aggregate)")],
     task: Annotated[str, typer.Option(help="task id")] = "brake-or-go-v1",
     values: Annotated[str, typer.Option(help="dial values in [0, 1]")] = "0,0.25,0.5,0.75,1",
-    episodes: Annotated[int, typer.Option(help="evaluation episodes per point")] = 100,
+    episodes: Annotated[int, typer.Option(help="evaluation episodes per point scored now (a "
+                                                "point already in --out is kept)")] = 100,
     out_dir: Annotated[Path, typer.Option("--out", help="folder for results, table and plot")]
     = Path("dial-sweep"),
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
 ) -> None:
     """Score agents at each value of the task's stochasticity dial; plot success and
-    collisions/km against it."""
+    collisions/km against it. Points already scored in --out are read, not scored again."""
     from splt_bench.harness.sweep import parse_values
     from splt_bench.harness.sweep import sweep_dial as run
 

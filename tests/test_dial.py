@@ -93,6 +93,26 @@ def test_sweep_dial_scores_every_point_and_plots(tmp_path):
     assert "brake_probability" in (tmp_path / "dial-sweep.md").read_text()
 
 
+def test_sweep_dial_keeps_scored_points_and_adds_agents(tmp_path):
+    first = sweep_dial("brake-or-go-v1", ["constant:action=1.0"], [0.0, 1.0], tmp_path,
+                       episodes=6, progress=False)
+    kept = {p: p.read_bytes() for p in (tmp_path / "results").rglob("*.json")}
+    report = sweep_dial("brake-or-go-v1", ["constant:action=1.0", "autopilot:z_p=0.4"],
+                        [0.0, 1.0], tmp_path, episodes=4, progress=False)
+    assert all(p.read_bytes() == b for p, b in kept.items())          # read, not re-scored
+    by = {(p["agent"], p["value"]): p["episodes"] for p in report["points"]}
+    assert by == {("constant:action=1.0", 0.0): 6, ("constant:action=1.0", 1.0): 6,
+                  ("autopilot:z_p=0.4", 0.0): 4, ("autopilot:z_p=0.4", 1.0): 4}
+    assert [p for p in first["points"]] == [p for p in report["points"]
+                                            if p["agent"] == "constant:action=1.0"]
+    assert "| constant:action=1.0 | 1 | 1 | 6 | 0.00 |" in (tmp_path / "dial-sweep.md").read_text()
+    broken = next(iter(kept))
+    broken.write_text("{}")
+    with pytest.raises(Exception, match="not a results file"):
+        sweep_dial("brake-or-go-v1", ["constant:action=1.0"], [0.0, 1.0], tmp_path,
+                   episodes=4, progress=False)
+
+
 def test_committed_dial_sweep_is_regenerated_from_its_results():
     from pathlib import Path
 

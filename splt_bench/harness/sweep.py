@@ -2,7 +2,10 @@
 
 Every agent (typically trained on the default dataset; nothing is regenerated or retuned per
 value) is scored on the same evaluation seeds at each dial value. One results file per (agent,
-value) goes to ``OUT/results/`` (the leaderboard reads them as they are), and the points are
+value) goes to ``OUT/results/`` (the leaderboard reads them as they are); a point whose file is
+already there, complete, is read instead of scored again, so an interrupted sweep resumes and
+agents can be added to a published sweep by re-running it with the longer agent list (delete a
+point's file to score it again; its episode count is the one it was scored with). The points are
 aggregated as leaderboard rows are, across the training seeds of one configuration (mean,
 95 % stratified bootstrap). ``OUT/dial-sweep.json`` holds the points, ``OUT/dial-sweep.md``
 the table and ``OUT/dial-sweep.png`` success and collisions/km against the dial, one line per
@@ -30,6 +33,7 @@ from splt_bench.harness.leaderboard import (
     error_bars,
     md_escape,
 )
+from splt_bench.harness.results import load_results
 from splt_bench.harness.score import score
 from splt_bench.tasks.registry import get_spec
 
@@ -68,11 +72,14 @@ def sweep_dial(task_id: str, agents: list[str], values: list[float], out: Path,
                disable=not progress, dynamic_ncols=True)
     try:
         for agent in agents:
-            loaded = load_agent(agent, spec)              # one worker per agent, all values
-            for value in values:
-                path = out / "results" / _slug(agent) / f"{spec.dial.name}-{value:g}.json"
-                score(task_id, loaded, episodes, out=path, progress=False,
-                      task_options={spec.dial.name: value})
+            paths = {value: out / "results" / _slug(agent) / f"{spec.dial.name}-{value:g}.json"
+                     for value in values}
+            todo = [value for value, path in paths.items() if not _done(path)]
+            loaded = load_agent(agent, spec) if todo else None   # one worker, all its values
+            for value, path in paths.items():
+                if value in todo:
+                    score(task_id, loaded, episodes, out=path, progress=False,
+                          task_options={spec.dial.name: value})
                 files.append(path)
                 bar.update(1)
     finally:
@@ -80,6 +87,13 @@ def sweep_dial(task_id: str, agents: list[str], values: list[float], out: Path,
     report = aggregate(task_id, files, agents, values, episodes)
     write(out, report)
     return report
+
+
+def _done(path: Path) -> bool:
+    """A point already scored: its results file exists and holds every episode it was asked."""
+    if not path.is_file():
+        return False
+    return load_results(path).get("complete") is True
 
 
 def aggregate(task_id: str, files: list[Path], agents: list[str], values: list[float],
@@ -111,14 +125,14 @@ def markdown(report: dict[str, Any]) -> str:
     dial = report["dial"]
     lines = [f"# {report['task']}: {dial['name']} sweep", "",
              f"{dial['meaning']} Default {dial['default']:g} (the published task). "
-             f"{report['episodes']} evaluation episodes per point; mean ± std across training "
-             "seeds.", "",
-             f"| Agent | {dial['name']} | Seeds | Success % | Collisions/km | Return | "
-             "Driving score | Failures |", "|---|---|---|---|---|---|---|---|"]
+             "Mean ± std across training seeds; episodes are evaluation episodes per seed.", "",
+             f"| Agent | {dial['name']} | Seeds | Episodes | Success % | Collisions/km | Return | "
+             "Driving score | Failures |", "|---|---|---|---|---|---|---|---|---|"]
     for p in report["points"]:
         cells = [_cell(p[k]["mean"], p[k]["std"], 2) for k in METRICS]
         lines.append(f"| {md_escape(p['agent'])} | {p['value']:g} | {len(p['seeds'])} | "
-                     + " | ".join(cells) + f" | {p['failures']} |")
+                     f"{p['episodes'] // len(p['seeds'])} | " + " | ".join(cells)
+                     + f" | {p['failures']} |")
     return "\n".join(lines) + "\n"
 
 
@@ -141,8 +155,8 @@ def plot(report: dict[str, Any]) -> bytes:
         ax.set_xlabel(report["dial"]["name"])
         ax.set_title(title)
     axes[0].legend(fontsize=7)
-    fig.suptitle(f"{report['task']}: {report['episodes']} episodes per point, 95 % interval "
-                 "(dotted: the published task)")
+    fig.suptitle(f"{report['task']}: mean and 95 % interval per point (dotted: the published "
+                 "task)")
     fig.tight_layout()
     image = _png(fig)
     plt.close(fig)
