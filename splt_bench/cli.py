@@ -172,6 +172,32 @@ def verify(
 
 @app.command()
 @_errors
+def export(
+    path: Annotated[Path, typer.Argument(help="dataset folder")],
+    format: Annotated[str, typer.Option("--format", help="minari")] = "minari",
+    dataset_id: Annotated[str | None, typer.Option(
+        "--id", help="NAMESPACE/NAME-vN (default splt-bench/<task>/<recipe>-v<version>)")]
+    = None,
+    data_format: Annotated[str, typer.Option(help="Minari storage: arrow or hdf5 (needs h5py)")]
+    = "arrow",
+    root: Annotated[Path | None, typer.Option(
+        "--root", help="Minari's datasets folder (default $MINARI_DATASETS_PATH or "
+                       "~/.minari/datasets)")] = None,
+) -> None:
+    """Export a dataset for another tool: a Minari dataset, loadable with
+    minari.load_dataset(ID), whose recover_environment() is the task's env."""
+    from splt_bench.data import load
+    from splt_bench.interop.minari import export_minari
+
+    if format != "minari":
+        raise SpltBenchError(f"--format = {format!r} is not known (known: minari; for d3rlpy "
+                             "use splt_bench.interop.d3rlpy.to_mdp_dataset)")
+    folder = export_minari(load(path), dataset_id, root, data_format)
+    out.print(f"Minari dataset written to {folder}")
+
+
+@app.command()
+@_errors
 def score(
     agent: Annotated[str, typer.Option(help="autopilot[:k=v], random, constant:action=..., "
                                             "or package.module:factory")],
@@ -202,6 +228,9 @@ def score(
                                              "realised return, the planner's facts) to "
                                              "<out>.trace.parquet; see `splt-bench diagnose`")]
     = False,
+    video: Annotated[int, typer.Option(help="also write the first N episodes as GIFs, "
+                                            "<out>.video-<seed>.gif (the task's renderer)")]
+    = 0,
 ) -> None:
     """Score an agent on a task's evaluation seeds."""
     from splt_bench.harness.score import provenance
@@ -212,10 +241,13 @@ def score(
     overrides = provenance(label, dataset, training_seed)
     results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
                   progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb,
-                  task_options=parse_task_options(task_option), trace=trace)
+                  task_options=parse_task_options(task_option), trace=trace, video=video)
     print_summary(results)
     if out_file is not None:
         out.print(f"results written to {out_file}")
+    if video:
+        out.print(f"videos of the first {min(video, len(results['episodes']))} episodes beside "
+                  "it (*.video-<seed>.gif)")
 
 
 @app.command()

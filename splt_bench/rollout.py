@@ -176,12 +176,16 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
                  batch_size: int = 1024, record: bool = False,
                  on_done: Callable[[int], None] | None = None,
                  on_record: Callable[[int, EpisodeRecord], None] | None = None,
+                 film: Sequence[int] = (),
+                 on_frame: Callable[[int, int, np.ndarray], None] | None = None,
                  ) -> list[EpisodeRecord]:
     """Run one episode per seed and return their records in the order of ``seeds``.
 
     ``options[k]`` is passed to the reset of episode k. ``on_done(n)`` is called whenever ``n``
     more episodes have ended (progress bars); ``on_record(k, record)`` as soon as episode k has
-    its record, so a caller keeps the finished episodes if the run is interrupted.
+    its record, so a caller keeps the finished episodes if the run is interrupted. Episodes
+    listed in ``film`` are rendered after their reset and after each step:
+    ``on_frame(k, t, frame)`` with t = 0 at the reset (an episode run again restarts at 0).
     """
     if batch_size < 1:
         raise ValueError(f"batch_size = {batch_size} should be at least 1")
@@ -192,8 +196,12 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
     todo = list(range(len(seeds)))
     while todo:
         chunk, todo = todo[:batch_size], todo[batch_size:]
+        filmed = {slot: k for slot, k in enumerate(chunk) if k in set(film)}
+        frame = (None if on_frame is None or not filmed else
+                 lambda slot, t, image, filmed=filmed: on_frame(filmed[slot], t, image))
         done, lost = _run_batch(spec, agent, [int(seeds[k]) for k in chunk],
-                                [options[k] for k in chunk], record, on_done or (lambda n: None))
+                                [options[k] for k in chunk], record, on_done or (lambda n: None),
+                                sorted(filmed), frame)
         for slot, rec in done.items():
             records[chunk[slot]] = rec
             if on_record is not None:
@@ -343,15 +351,27 @@ class _Accumulator:
 
 def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                options: list[dict[str, Any] | None], record: bool,
-               on_done: Callable[[int], None]) -> tuple[dict[int, EpisodeRecord], set[int]]:
+               on_done: Callable[[int], None], film: Sequence[int] = (),
+               on_frame: Callable[[int, int, np.ndarray], None] | None = None,
+               ) -> tuple[dict[int, EpisodeRecord], set[int]]:
     n = len(seeds)
     vec = make_vec(spec, n)
+    filming = np.zeros(n, bool)
+    filming[list(film)] = on_frame is not None
+
+    def shoot(slots: np.ndarray, t: int) -> None:
+        for slot in np.flatnonzero(slots & filming):
+            image = vec.render(int(slot))
+            if image is not None:
+                on_frame(int(slot), t, image)
+
     try:
         obs = vec.reset(seeds, options)
         low = vec.action_space.low.astype(np.float64)
         high = vec.action_space.high.astype(np.float64)
         b = _Accumulator(spec, seeds, record, obs)
         _reset_agent(b, agent)
+        shoot(b.live, 0)
         on_done(b.ended(np.ones(n, bool)))
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
         for t in range(spec.max_steps):
@@ -370,6 +390,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             for slot, reason in step.failures.items():
                 b.fail(slot, reason, t, "simulator")
             b.add(t, step, applied)
+            shoot(was_live & ~np.isin(np.arange(n), list(step.failures)), t + 1)
             b.live &= ~(step.terminated | step.truncated)
             obs = step.observation
             on_done(b.ended(was_live))

@@ -55,3 +55,17 @@ def test_demo(tmp_path):
     assert "autopilot:z_p=0.4" in result.output and "splt-toy-reference" in result.output
     assert "| splt |" in result.output and "| splt:planner=max |" in result.output
     assert (tmp_path / "demo" / "leaderboard" / "tables" / "brake-or-go-v1.md").exists()
+
+
+def test_export_minari_from_the_command_line(small_dataset, tmp_path):
+    import pytest
+
+    pytest.importorskip("minari")
+    result = invoke("export", small_dataset, "--format", "minari", "--id", "me/toy/small-v1",
+                    "--root", tmp_path)
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "me" / "toy" / "small-v1" / "data" / "metadata.json").exists()
+    again = invoke("export", small_dataset, "--id", "me/toy/small-v1", "--root", tmp_path)
+    assert again.exit_code == 2 and "already there" in again.output
+    bad = invoke("export", small_dataset, "--format", "rlds", "--root", tmp_path)
+    assert bad.exit_code == 2 and "--format = 'rlds' is not known" in bad.output

@@ -1,4 +1,6 @@
-"""Built-in agents: ``autopilot`` (the task's oracle), ``random`` and ``constant``."""
+"""Built-in agents: ``autopilot`` (the task's oracle), ``random`` and ``constant``; and the
+adapters ``d3rlpy`` and ``torchscript`` (:mod:`splt_bench.agents.adapters`), which load a
+user's file and so run in the agent worker process like user code."""
 
 from __future__ import annotations
 
@@ -49,11 +51,16 @@ class ConstantAgent:
         return BatchAction(np.tile(self.action, (self.n, 1)))
 
 
-BUILTIN_NAMES = ("autopilot", "random", "constant")
+ADAPTER_NAMES = ("d3rlpy", "torchscript")       # they load (and so run) a user's file
+BUILTIN_NAMES = ("autopilot", "random", "constant", *ADAPTER_NAMES)
 
 
 def builder(name: str, spec: TaskSpec):
     """The constructor of built-in agent ``name``: called as ``builder(spec, **params)``."""
     if name == "autopilot":
         return oracle_of(spec).autopilot
+    if name in ADAPTER_NAMES:
+        from splt_bench.agents.adapters import D3rlpyAgent, TorchScriptAgent
+
+        return {"d3rlpy": D3rlpyAgent, "torchscript": TorchScriptAgent}[name]
     return {"random": RandomAgent, "constant": ConstantAgent}[name]

@@ -6,6 +6,8 @@ Forms, tried in this order:
   ``constant:action=1.0`` (a comma list for several action dims);
 * a trained checkpoint folder, or the name of a reference checkpoint shipped with the package
   (``splt-toy-reference``), with agent options: ``runs/splt-s0:planner=max``;
+* ``d3rlpy:path=MODEL.d3`` or ``torchscript:path=POLICY.pt``: a policy saved by another tool
+  (:mod:`splt_bench.agents.adapters`; loading it runs its author's code, like a factory);
 * ``package.module:factory[:key=value...]``: ``factory(**params)`` returns a
   :class:`~splt_bench.core.agents.Agent` (called once per episode) or a batched agent.
 
@@ -27,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from splt_bench.agents.builtin import BUILTIN_NAMES, builder
+from splt_bench.agents.builtin import ADAPTER_NAMES, BUILTIN_NAMES, builder
 from splt_bench.core.agents import PerEpisodeAgents
 from splt_bench.core.errors import AgentSpecError
 from splt_bench.tasks.spec import TaskSpec
@@ -123,8 +125,10 @@ def _fmt(value: Any) -> str:
 
 
 def is_user_agent(text: str) -> bool:
-    """Whether ``text`` names user code or files (a checkpoint or a factory), not a built-in."""
-    return text.split(":")[0] not in BUILTIN_NAMES
+    """Whether ``text`` names user code or files (a checkpoint, a factory, or an adapter's
+    file: ``d3rlpy:path=...``, ``torchscript:path=...``), not a built-in."""
+    head = text.split(":")[0]
+    return head not in BUILTIN_NAMES or head in ADAPTER_NAMES
 
 
 def parse_agent(text: str) -> tuple[str, list[str], dict[str, Any]]:
@@ -150,7 +154,8 @@ def load_agent(text: str, spec: TaskSpec) -> LoadedAgent:
             agent = make(spec, **params)
         except (TypeError, ValueError) as e:
             raise AgentSpecError(f"agent '{text}': {e}") from None
-        return LoadedAgent(agent, text, "builtin", head, params, _label(head, params))
+        source = "factory" if head in ADAPTER_NAMES else "builtin"   # user code, like one
+        return LoadedAgent(agent, text, source, head, params, _label(head, params))
     if _is_checkpoint(head):
         return _load_checkpoint(text, reference_checkpoint(head) or Path(head), params, spec)
     return _load_factory(text, head, rest[0], params)

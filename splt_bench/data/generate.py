@@ -25,7 +25,7 @@ from splt_bench.core.errors import DatasetError
 from splt_bench.core.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.core.seeding import episode_streams
 from splt_bench.core.versions import library_versions
-from splt_bench.data import reference, schema
+from splt_bench.data import describe, reference, schema
 from splt_bench.oracles import oracle_of
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import get_spec, max_envs
@@ -131,9 +131,11 @@ def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[Ep
     meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec.id),
             "shard": index, "base_seed": config.seed, "generator_version": GENERATOR_VERSION,
             "task_spec_sha256": spec.sha256}
+    fields = None
     if spec.declared_inline:            # new task versions: the features travel with the data
         meta["observation_features"] = spec.features_table()
-    table = schema.transitions_table(_shard_columns(records, first_id), meta)
+        fields = describe.field_metadata(spec)
+    table = schema.transitions_table(_shard_columns(records, first_id), meta, fields)
     path = out / schema.shard_name(index)
     atomic_write(path, lambda tmp: schema.write_table(table, tmp))
     return {"index": index, "path": schema.shard_name(index), "rows": table.num_rows,
@@ -285,4 +287,15 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
     (out / schema.PROGRESS).unlink(missing_ok=True)
     dataset = load(out)
     compute_stats(dataset)
+    write_card(out, dataset)
     return manifest
+
+
+def write_card(out: Path, dataset) -> None:
+    """The dataset's README.md card (:mod:`splt_bench.data.describe`); not in the manifest."""
+    import pyarrow.parquet as pq
+
+    columns = pq.read_schema(out / dataset.manifest["shards"][0]["path"]).names
+    text = describe.card(get_spec(dataset.task_id), dataset.manifest, columns,
+                         dataset.episode_table.column_names)
+    atomic_write(out / describe.CARD, lambda tmp: tmp.write_text(text))

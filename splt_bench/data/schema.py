@@ -38,8 +38,11 @@ def _vectors(values: np.ndarray) -> pa.FixedSizeListArray:
     return pa.FixedSizeListArray.from_arrays(pa.array(values.reshape(-1)), values.shape[1])
 
 
-def transitions_table(columns: dict[str, np.ndarray], metadata: dict[str, Any]) -> pa.Table:
-    """Build a shard table from flat per-row arrays (observation etc. are 2-D)."""
+def transitions_table(columns: dict[str, np.ndarray], metadata: dict[str, Any],
+                      field_metadata: dict[str, dict[str, str]] | None = None) -> pa.Table:
+    """Build a shard table from flat per-row arrays (observation etc. are 2-D);
+    ``field_metadata`` is per-column Arrow field metadata (new task versions: names, units and
+    meanings)."""
     fields = {
         "episode_id": pa.array(columns["episode_id"], pa.int64()),
         "step": pa.array(columns["step"], pa.int32()),
@@ -53,6 +56,10 @@ def transitions_table(columns: dict[str, np.ndarray], metadata: dict[str, Any]) 
     for name in sorted(k for k in columns if k not in fields):
         fields[name] = pa.array(columns[name])
     table = pa.Table.from_arrays(list(fields.values()), names=list(fields))
+    if field_metadata:
+        table = pa.Table.from_arrays(table.columns, schema=pa.schema(
+            [f.with_metadata(field_metadata[f.name]) if f.name in field_metadata else f
+             for f in table.schema]))
     return table.replace_schema_metadata({METADATA_KEY: json.dumps(metadata, sort_keys=True)})
 
 

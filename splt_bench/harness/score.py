@@ -24,6 +24,7 @@ from splt_bench.harness.isolation import load_agent
 from splt_bench.harness.metrics import episode_record, summarize
 from splt_bench.harness.results import validate
 from splt_bench.harness.trace import trace_path, write_trace
+from splt_bench.harness.video import Filmer
 from splt_bench.rollout import EpisodeRecord, run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec
@@ -130,19 +131,30 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
           step_timeout: float = 30.0, progress: bool = True, split: str = "eval",
           isolate: bool = True, overrides: dict[str, Any] | None = None,
           memory_gb: float | None = None, task_options: dict[str, Any] | None = None,
-          trace: bool = False) -> dict[str, Any]:
+          trace: bool = False, video: int = 0) -> dict[str, Any]:
     """Score an agent; returns the results dict (also written to ``out`` when given).
     ``task_options`` set the task's dial (recorded in the results; default values are not).
-    ``trace`` also writes the per-decision trace beside ``out`` (:mod:`.trace`)."""
+    ``trace`` also writes the per-decision trace beside ``out`` (:mod:`.trace`); ``video`` the
+    first that many episodes as GIFs beside it (:mod:`.video`)."""
     check_run_options(step_timeout, batch_size)
     if trace and out is None:
         raise OptionsError("--trace needs --out (the trace file goes beside the results)")
+    if video and out is None:
+        raise OptionsError("--video needs --out (the videos go beside the results)")
+    if video < 0:
+        raise OptionsError(f"--video = {video} should be >= 0")
     spec = get_spec(task_id).with_options(task_options)
     seeds = eval_seeds(spec, episodes, seed_slice, split)
     loaded = agent if isinstance(agent, LoadedAgent) else load_agent(
         agent, spec, step_timeout, isolate, memory_gb)
     started = time.perf_counter()
     finished: dict[int, EpisodeRecord] = {}
+    filmer = Filmer(Path(out), seeds, 1.0 / spec.dt) if video else None
+
+    def on_record(k: int, record: EpisodeRecord) -> None:
+        finished[k] = record
+        if filmer is not None:
+            filmer.episode_done(k)
 
     def write(records: list[EpisodeRecord], complete: bool) -> dict[str, Any]:
         results = results_dict(spec, loaded, seeds if complete else [r.seed for r in records],
@@ -163,7 +175,8 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
             records = run_episodes(spec, loaded.agent, seeds,
                                    [eval_options(spec, s) for s in seeds],
                                    batch_size=batch_size, on_done=bar.update,
-                                   on_record=finished.__setitem__)
+                                   on_record=on_record, film=range(min(video, len(seeds))),
+                                   on_frame=filmer.frame if filmer else None)
     except BaseException:
         partial = [finished[k] for k in sorted(finished)]
         if partial and out is not None:

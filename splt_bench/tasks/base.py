@@ -77,6 +77,8 @@ class VecTask(Protocol):
 
     def step(self, actions: np.ndarray) -> StepBatch: ...
 
+    def render(self, slot: int) -> np.ndarray | None: ...   # slot's RGB frame (H, W, 3) uint8
+
     def close(self) -> None: ...
 
 
@@ -84,6 +86,8 @@ class Simulator(Protocol):
     def task_reset(self, seed: int, options: dict[str, Any] | None) -> np.ndarray: ...
 
     def task_step(self, action: np.ndarray) -> StepResult: ...
+
+    def task_render(self) -> np.ndarray: ...        # (H, W, 3) uint8
 
     def close(self) -> None: ...
 
@@ -158,6 +162,10 @@ class SerialVec:
             self.done[slot] = out.add(slot, self.sims[slot].task_step(actions[slot]), self.obs)
         return out.batch(self.obs)
 
+    def render(self, slot: int) -> np.ndarray | None:
+        """Slot's RGB frame (the simulator's ``task_render``)."""
+        return self.sims[slot].task_render() if slot < len(self.sims) else None
+
     def close(self) -> None:
         for sim in self.sims:
             sim.close()
@@ -167,18 +175,28 @@ class SerialVec:
 class TaskEnv(gym.Env):
     """The single-episode Gymnasium form of a task: slot 0 of its vector form.
 
+    ``task`` is a task id (what the Gymnasium registry passes: its kwargs stay JSON-safe, so
+    Minari and ``EnvSpec.to_json`` can store them) or a spec; ``task_options`` sets the task's
+    options (its dial). ``render_mode="rgb_array"`` makes ``render()`` return an RGB frame.
     ``reset(seed=s, options=...)`` takes the task's reset options; ``step`` returns the step's
     events and the task's per-slot extras as ``info``. A simulator failure raises RuntimeError.
     """
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": []}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"]}
     default_task: ClassVar[str] = ""
     make_vec: ClassVar[Callable[[TaskSpec, int], VecTask]]
 
-    def __init__(self, spec: TaskSpec | None = None) -> None:
+    def __init__(self, task: str | TaskSpec | None = None,
+                 task_options: dict[str, Any] | None = None, render_mode: str | None = None
+                 ) -> None:
         from splt_bench.tasks.registry import get_spec
 
-        self.task = spec or get_spec(self.default_task)
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode = {render_mode!r} should be None or 'rgb_array'")
+        spec = get_spec(task or self.default_task) if not isinstance(task, TaskSpec) else task
+        self.task = spec.with_options(task_options) if task_options else spec
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": round(1.0 / self.task.dt)}
         self.vec = type(self).make_vec(self.task, 1)
         self.observation_space = self.vec.observation_space
         self.action_space = self.vec.action_space
@@ -211,6 +229,11 @@ class TaskEnv(gym.Env):
             info["goal"] = bool(ev.goal_reached[0])
         return (batch.observation[0], float(batch.reward[0]), bool(batch.terminated[0]),
                 bool(batch.truncated[0]), info)
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            return None
+        return self.vec.render(0)
 
     def close(self) -> None:
         self.vec.close()

@@ -171,6 +171,18 @@ class BrakeOrGoVec:
                 "gap": self.lead_x - self.ego_x}
         return StepBatch(self._observation(), reward, terminated, truncated, events, info)
 
+    def render(self, slot: int) -> np.ndarray:
+        """Slot's top-down frame: the ego (orange), the leader and the stop sign."""
+        from splt_bench.tasks.render import Car, topdown
+
+        ego_x = float(self.ego_x[slot])
+        road = [np.array([[-1e3, 0.0], [1e4, 0.0]])]
+        return topdown([Car(ego_x, 0.0, 0.0, ego=True), Car(float(self.lead_x[slot]), 0.0, 0.0)],
+                       road, centre=(ego_x + 25.0, 0.0), half_width_m=40.0,
+                       marks=[(self.sign_x, 3.0, "stop")],
+                       title=f"step {int(self.steps[slot])}  ego {self.ego_v[slot]:.1f} m/s  "
+                             f"gap {self.lead_x[slot] - ego_x:.1f} m")
+
     def describe(self, slot: int) -> dict[str, Any]:
         """Slot's scenario, for the single env's reset info."""
         return {"lead_stops": bool(self.lead_stops[slot]), "speed": float(self.ego_v[slot]),

@@ -77,9 +77,9 @@ def backend(spec: TaskSpec) -> Backend:
     return BACKENDS[spec.backend]
 
 
-def make_env(task_id: str) -> gym.Env:
+def make_env(task_id: str, render_mode: str | None = None) -> gym.Env:
     spec = get_spec(task_id)
-    return resolve(backend(spec).env)(spec)
+    return resolve(backend(spec).env)(spec, render_mode=render_mode)
 
 
 def make_vec(task: str | TaskSpec, num_envs: int):
@@ -118,5 +118,5 @@ def register_gymnasium_envs() -> None:
     for spec in list_tasks():
         if spec.gym_id not in gym.registry:
             gym.register(id=spec.gym_id, entry_point=backend(spec).env,
-                         kwargs={"spec": spec}, max_episode_steps=spec.max_steps,
+                         kwargs={"task": spec.id}, max_episode_steps=spec.max_steps,
                          disable_env_checker=True)

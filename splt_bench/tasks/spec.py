@@ -64,6 +64,7 @@ class Feature:
 
     name: str
     unit: str
+    meaning: str = ""
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,8 @@ class TaskSpec:
     model_defaults: dict[str, dict[str, Any]] = field(default_factory=dict)
     declared_inline: bool = False    # the spec itself carries [observation] and [models]
     dial: Dial | None = None
+    # [episode_end]: what ``terminated`` and ``truncated`` mean on this task (data cards)
+    episode_end: dict[str, str] = field(default_factory=dict)
     # [recipes.<recipe>.<kind>]: a training recipe's settings for this task (model size and
     # optimisation fields), chosen from learning curves on the tuning seeds
     recipe_overrides: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
@@ -249,7 +252,8 @@ DECLARED = "declared"   # tasks/declared/<id>.toml: what a published spec does n
 def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str, Any]:
     """The spec's ``[observation]`` and ``[models]`` tables, or its declarations file's."""
     side = path.parent / DECLARED / f"{task_id}.toml"
-    inline = any(key in raw for key in ("observation", "models", "dial", "recipes"))
+    inline = any(key in raw for key in ("observation", "models", "dial", "recipes",
+                                        "episode_end"))
     if inline and side.exists():
         raise SpecError(f"{side}: {path} declares its observation and models itself; remove "
                         "one of the two")
@@ -268,8 +272,14 @@ def _declarations(raw: dict, path: Path, task_id: str, obs_dim: int) -> dict[str
             isinstance(r, dict) and all(isinstance(k, dict) for k in r.values())
             for r in recipes.values()):
         raise SpecError(f"{where}: field 'recipes' should be tables [recipes.<recipe>.<kind>]")
+    ends = table.get("episode_end", {})
+    if not isinstance(ends, dict) or set(ends) - {"terminated", "truncated"} or not all(
+            isinstance(v, str) for v in ends.values()):
+        raise SpecError(f"{where}: field 'episode_end' should hold the texts 'terminated' and "
+                        "'truncated'")
     return {"features": features, "model_defaults": {k: dict(v) for k, v in models.items()},
             "declared_inline": inline, "dial": _dial(table.get("dial"), where),
+            "episode_end": dict(ends),
             "recipe_overrides": {r: {k: dict(v) for k, v in kinds.items()}
                                  for r, kinds in recipes.items()}}
 
@@ -299,8 +309,11 @@ def _features(table: Any, path: Path, obs_dim: int) -> tuple[Feature, ...]:
         if not isinstance(item, dict):
             raise SpecError(f"{path}: field 'observation.features[{k}]' should be a table "
                             "{name, unit}")
+        meaning = item.get("meaning", "")
+        if not isinstance(meaning, str):
+            raise SpecError(f"{path}: field '{where}meaning' should be a string")
         out.append(Feature(_get(item, "name", str, path, where),
-                           _get(item, "unit", str, path, where)))
+                           _get(item, "unit", str, path, where), meaning))
     if len(out) != obs_dim:
         raise SpecError(f"{path}: field 'observation.features' has {len(out)} features for "
                         f"obs_dim = {obs_dim}")

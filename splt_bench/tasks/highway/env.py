@@ -99,6 +99,13 @@ class TaskHighwayEnv(HighwayEnv):
         self.was_crashed, self.straddle_t, self.speeding_now = False, 0.0, False
         return obs
 
+    def task_render(self) -> np.ndarray:
+        """highway-env's own (offscreen) frame of the current state."""
+        self.render_mode = "rgb_array"
+        frame = self.render()
+        self.enable_auto_render = False      # no extra frames inside the next step
+        return frame
+
     def task_step(self, action: np.ndarray) -> StepResult:
         p, ego, dt = self.p, self.vehicle, self.task.dt
         self.time += dt

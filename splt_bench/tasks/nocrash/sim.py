@@ -240,6 +240,33 @@ class NoCrashSim:
                                   np.float32)
         return self._last_obs
 
+    def frame(self) -> np.ndarray:
+        """A top-down RGB frame around the ego: lanes, background cars, the ego (orange)."""
+        from splt_bench.tasks.render import Car, topdown
+
+        sumo = self.sumo
+        if not hasattr(self, "_lanes"):
+            self._lanes = [np.asarray(sumo.lane.getShape(lane), float)
+                           for lane in sumo.lane.getIDList() if not lane.startswith(":")]
+        x, y, theta = self.pose                         # the ego's front bumper on the route
+        heading, length = theta + self.psi, self.sumo.vehicle.getLength(EGO)
+        ego = Car(x - self.d * math.sin(theta) - length / 2 * math.cos(heading),
+                  y + self.d * math.cos(theta) - length / 2 * math.sin(heading), heading, length,
+                  ego=True)
+        cars = [ego]
+        for vid in sumo.vehicle.getIDList():
+            if vid == EGO:
+                continue
+            fx, fy = sumo.vehicle.getPosition(vid)          # front bumper
+            heading = math.radians(90.0 - sumo.vehicle.getAngle(vid))
+            length = sumo.vehicle.getLength(vid)
+            cars.append(Car(fx - length / 2 * math.cos(heading),
+                            fy - length / 2 * math.sin(heading), heading, length,
+                            sumo.vehicle.getWidth(vid)))
+        return topdown(cars, self._lanes, half_width_m=30.0,
+                       title=f"{self.spec.id}  route {self.route.id}  t {self.t * self.spec.dt:.1f}"
+                             f" s  {self.speed:.1f} m/s")
+
     def info(self) -> dict[str, Any]:
         return {"route": self.route.id, "route_length_m": self.route.length_m, "s": self.s,
                 "lane_offset": self.d}

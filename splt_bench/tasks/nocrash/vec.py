@@ -94,6 +94,8 @@ def serve(inbox: Connection, outbox: Connection) -> None:
                 outbox.send(("ok", obs, sim.route.length_m))
             elif msg[0] == "step":
                 outbox.send(("ok", sim.step(msg[1])))
+            elif msg[0] == "render":
+                outbox.send(("ok", sim.frame()))
             elif msg[0] == "close":
                 break
         except Exception as e:
@@ -226,6 +228,15 @@ class NoCrashVec:
             failures.setdefault(slot, reason)
         return out.batch(self.obs, self.route_length.copy(),
                          {"route_length_m": self.route_length.copy()}, failures)
+
+    def render(self, slot: int) -> np.ndarray | None:
+        """Slot's top-down frame (None once its simulator has failed)."""
+        worker = self.workers[slot]
+        if worker is None or slot in self.failed:
+            return None
+        worker.send("render")
+        reply = worker.receive(WORKER_TIMEOUT_S)
+        return reply[1] if reply[0] == "ok" else None
 
     def describe(self, slot: int) -> dict[str, Any]:
         """Slot's route, for the single env's reset info."""
