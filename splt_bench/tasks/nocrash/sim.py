@@ -246,8 +246,8 @@ class NoCrashSim:
 
         sumo = self.sumo
         if not hasattr(self, "_lanes"):
-            self._lanes = [np.asarray(sumo.lane.getShape(lane), float)
-                           for lane in sumo.lane.getIDList() if not lane.startswith(":")]
+            self._lanes = [np.asarray(sumo.lane.getShape(lane), float)   # junctions included
+                           for lane in sumo.lane.getIDList()]
         x, y, theta = self.pose                         # the ego's front bumper on the route
         heading, length = theta + self.psi, self.sumo.vehicle.getLength(EGO)
         ego = Car(x - self.d * math.sin(theta) - length / 2 * math.cos(heading),
