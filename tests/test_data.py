@@ -186,18 +186,23 @@ def test_a_new_task_version_carries_its_features_and_reference_in_its_data(tmp_p
         "version = 1\n", "version = 2\n", 1)
     (tasks / "brake-or-go-v2.toml").write_text(v2 + """
 [observation]
-features = [{ name = "ego_x", unit = "m" }, { name = "ego_v", unit = "m/s" },
-            { name = "lead_x", unit = "m" }, { name = "lead_v", unit = "m/s" }]
+features = [{ name = "ego_x", unit = "m", meaning = "ego position" },
+            { name = "ego_v", unit = "m/s" }, { name = "lead_x", unit = "m" },
+            { name = "lead_v", unit = "m/s" }]
 """)
     monkeypatch.setattr(registry, "tasks_dir", lambda: tasks)
     registry._specs.cache_clear()
     try:
         manifest = generate("brake-or-go-v2", 200, 0, tmp_path / "d", progress=False)
-        features = [["ego_x", "m"], ["ego_v", "m/s"], ["lead_x", "m"], ["lead_v", "m/s"]]
+        features = [["ego_x", "m", "ego position"], ["ego_v", "m/s"], ["lead_x", "m"],
+                    ["lead_v", "m/s"]]
         assert manifest["task"]["observation_features"] == features
         assert manifest["reference"]["seeds"] == [1000, 1100]
         shard = pq.read_schema(tmp_path / "d" / manifest["shards"][0]["path"])
         assert json.loads(shard.metadata[b"splt_bench"])["observation_features"] == features
+        described = json.loads(shard.field("observation").metadata[b"features"])
+        assert described[0] == {"name": "ego_x", "unit": "m", "meaning": "ego position"}
+        assert b"meaning" in shard.field("distance_m").metadata    # every known column
         sha = load(tmp_path / "d").sha256
         dataset = {"id": manifest["dataset_id"], "manifest_sha256": sha,
                    "path": str(tmp_path / "d")}

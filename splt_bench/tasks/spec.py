@@ -129,8 +129,8 @@ class TaskSpec:
         return replace(self, options={**self.options, **chosen}) if chosen else self
 
     def features_table(self) -> list[list[str]]:
-        """The features as [name, unit] pairs (manifests, shard metadata)."""
-        return [[f.name, f.unit] for f in self.features]
+        """The features as [name, unit] or [name, unit, meaning] (manifests, shard metadata)."""
+        return [[f.name, f.unit, *([f.meaning] if f.meaning else [])] for f in self.features]
 
     def feature(self, name: str) -> int:
         """The observation index of feature ``name``."""
