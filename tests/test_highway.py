@@ -143,6 +143,24 @@ def test_autopilot_drives_the_route(spec):
     assert all(r.failure is None for r in records)
 
 
+def test_rule_baseline_keeps_its_lane_and_speed(spec):
+    from splt_bench.agents.loader import load_agent
+    from splt_bench.core.errors import AgentSpecError
+
+    lane = spec.feature("lane_id")
+    agent = load_agent("rule:speed=20", spec).agent
+    records = run_episodes(spec, agent, list(range(3)), record=True)
+    for r in records:
+        lanes = r.trajectory.observations[:, lane]
+        assert (lanes == lanes[0]).all()                     # never changes lanes
+        speed = r.trajectory.observations[:, spec.feature("forward_speed")]
+        assert speed[len(speed) // 2:].max() <= 20.5          # settles at its set speed
+    with pytest.raises(AgentSpecError, match="highway baseline"):
+        load_agent("rule", get_spec("brake-or-go-v1"))
+    with pytest.raises(AgentSpecError, match="speed = 0"):
+        load_agent("rule:speed=0", spec)
+
+
 @pytest.mark.filterwarnings("ignore:.*infinity")
 def test_gymnasium_env(spec):
     env = HighwayLeaderboardEnv(spec)

@@ -1,4 +1,5 @@
-"""Built-in agents: ``autopilot`` (the task's oracle), ``random`` and ``constant``; and the
+"""Built-in agents: ``autopilot`` (the task's oracle), ``rule`` (highway: a lane keeper with an
+IDM gap), ``random`` and ``constant``; and the
 adapters ``d3rlpy`` and ``torchscript`` (:mod:`splt_bench.agents.adapters`), which load a
 user's file and so run in the agent worker process like user code."""
 
@@ -9,6 +10,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from splt_bench.core.agents import BatchAction
+from splt_bench.core.errors import AgentSpecError
 from splt_bench.core.seeding import Stream, stream
 from splt_bench.oracles import oracle_of
 from splt_bench.tasks.spec import TaskSpec
@@ -52,13 +54,18 @@ class ConstantAgent:
 
 
 ADAPTER_NAMES = ("d3rlpy", "torchscript")       # they load (and so run) a user's file
-BUILTIN_NAMES = ("autopilot", "random", "constant", *ADAPTER_NAMES)
+BUILTIN_NAMES = ("autopilot", "rule", "random", "constant", *ADAPTER_NAMES)
 
 
 def builder(name: str, spec: TaskSpec):
     """The constructor of built-in agent ``name``: called as ``builder(spec, **params)``."""
     if name == "autopilot":
         return oracle_of(spec).autopilot
+    if name == "rule":
+        make = getattr(oracle_of(spec), "rule", None)
+        if make is None:
+            raise AgentSpecError(f"agent 'rule' is a highway baseline; {spec.id} has none")
+        return make
     if name in ADAPTER_NAMES:
         from splt_bench.agents.adapters import D3rlpyAgent, TorchScriptAgent
 

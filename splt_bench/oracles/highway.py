@@ -101,8 +101,28 @@ class AutopilotPolicy(PresetAutopilot):
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 
+class RulePolicy(AutopilotPolicy):
+    """The ``rule`` baseline: a lane keeper that never changes lanes and follows the car ahead
+    by IDM at ``speed`` m/s with a ``headway_s`` time gap (the cautious preset otherwise). A
+    benchmark's oracle should beat it; on highway-leaderboard-v1 it does not (see the v2 issue)."""
+
+    def __init__(self, spec: TaskSpec, speed: float = 24.0, headway_s: float = 2.0) -> None:
+        if not (np.isfinite(speed) and 0 < speed <= 60 and np.isfinite(headway_s)
+                and 0 < headway_s <= 10):
+            raise ValueError(f"speed = {speed!r} should be in (0, 60] m/s and headway_s = "
+                             f"{headway_s!r} in (0, 10] s")
+        super().__init__(spec, aggressiveness=0.0)
+        self.rule = {"desired_speed": float(speed), "headway_s": float(headway_s),
+                     "min_gain": np.inf}                 # no lane change is ever worth it
+
+    def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
+        super().reset_batch(task, seeds)
+        self.p = {**self.p, **{k: np.full(len(seeds), v) for k, v in self.rule.items()}}
+
+
 # the built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5); the data recipe
 autopilot = AutopilotPolicy
+rule = RulePolicy          # the built-in ``rule[:speed=..][:headway_s=..]`` baseline
 dataset_policy = AutopilotPolicy.dataset_policy
 # The controller the DT(e) target refers to (the best preset of the data, see the task card).
 EXPERT = {"aggressiveness": 0.5}
