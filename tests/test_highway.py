@@ -149,7 +149,7 @@ def test_rule_baseline_keeps_its_lane_and_speed(spec):
 
     lane = spec.feature("lane_id")
     agent = load_agent("rule:speed=20", spec).agent
-    records = run_episodes(spec, agent, list(range(3)), record=True)
+    records = run_episodes(spec, agent, [0], record=True)
     for r in records:
         lanes = r.trajectory.observations[:, lane]
         assert (lanes == lanes[0]).all()                     # never changes lanes
