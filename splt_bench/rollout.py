@@ -190,18 +190,17 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
     if batch_size < 1:
         raise ValueError(f"batch_size = {batch_size} should be at least 1")
     options = list(options) if options is not None else [None] * len(seeds)
+    film = set(film)
     cap = max_envs(spec)
     batch_size = min(batch_size, cap) if cap else batch_size
     records: dict[int, EpisodeRecord] = {}
     todo = list(range(len(seeds)))
     while todo:
         chunk, todo = todo[:batch_size], todo[batch_size:]
-        filmed = {slot: k for slot, k in enumerate(chunk) if k in set(film)}
-        frame = (None if on_frame is None or not filmed else
-                 lambda slot, t, image, filmed=filmed: on_frame(filmed[slot], t, image))
+        filmed = {slot: k for slot, k in enumerate(chunk) if k in film} if on_frame else {}
         done, lost = _run_batch(spec, agent, [int(seeds[k]) for k in chunk],
                                 [options[k] for k in chunk], record, on_done or (lambda n: None),
-                                sorted(filmed), frame)
+                                filmed, on_frame)
         for slot, rec in done.items():
             records[chunk[slot]] = rec
             if on_record is not None:
@@ -351,19 +350,18 @@ class _Accumulator:
 
 def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                options: list[dict[str, Any] | None], record: bool,
-               on_done: Callable[[int], None], film: Sequence[int] = (),
+               on_done: Callable[[int], None], film: dict[int, int] | None = None,
                on_frame: Callable[[int, int, np.ndarray], None] | None = None,
                ) -> tuple[dict[int, EpisodeRecord], set[int]]:
+    """``film`` maps the slots to render to their episode index for ``on_frame``."""
     n = len(seeds)
     vec = make_vec(spec, n)
-    filming = np.zeros(n, bool)
-    filming[list(film)] = on_frame is not None
 
-    def shoot(slots: np.ndarray, t: int) -> None:
-        for slot in np.flatnonzero(slots & filming):
-            image = vec.render(int(slot))
+    def shoot(live: np.ndarray, t: int) -> None:
+        for slot, k in (film or {}).items():
+            image = vec.render(slot) if live[slot] else None
             if image is not None:
-                on_frame(int(slot), t, image)
+                on_frame(k, t, image)
 
     try:
         obs = vec.reset(seeds, options)
@@ -390,7 +388,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             for slot, reason in step.failures.items():
                 b.fail(slot, reason, t, "simulator")
             b.add(t, step, applied)
-            shoot(was_live & ~np.isin(np.arange(n), list(step.failures)), t + 1)
+            shoot(b.live, t + 1)          # stepped and not failed (the end step included)
             b.live &= ~(step.terminated | step.truncated)
             obs = step.observation
             on_done(b.ended(was_live))

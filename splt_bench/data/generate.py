@@ -293,9 +293,7 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
 
 def write_card(out: Path, dataset) -> None:
     """The dataset's README.md card (:mod:`splt_bench.data.describe`); not in the manifest."""
-    import pyarrow.parquet as pq
-
-    columns = pq.read_schema(out / dataset.manifest["shards"][0]["path"]).names
+    columns = dataset.table.column_names          # read once already, by compute_stats
     text = describe.card(get_spec(dataset.task_id), dataset.manifest, columns,
                          dataset.episode_table.column_names)
     atomic_write(out / describe.CARD, lambda tmp: tmp.write_text(text))

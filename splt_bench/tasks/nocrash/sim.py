@@ -95,6 +95,7 @@ class NoCrashSim:
         self.sumo = libsumo()
         self.started = False
         self.lines = [_Centreline(r) for r in self.town.routes]
+        self._lanes: list[np.ndarray] | None = None     # lane shapes for frame(), on first use
 
     def _args(self, seed: int) -> list[str]:
         return ["-n", str(self.town.net_file), "-r", str(self.town.route_file),
@@ -245,8 +246,8 @@ class NoCrashSim:
         from splt_bench.tasks.render import Car, topdown
 
         sumo = self.sumo
-        if not hasattr(self, "_lanes"):
-            self._lanes = [np.asarray(sumo.lane.getShape(lane), float)   # junctions included
+        if self._lanes is None:              # the town's lanes, junctions included, once
+            self._lanes = [np.asarray(sumo.lane.getShape(lane), float)
                            for lane in sumo.lane.getIDList()]
         x, y, theta = self.pose                         # the ego's front bumper on the route
         heading, length = theta + self.psi, self.sumo.vehicle.getLength(EGO)
