@@ -33,16 +33,13 @@ class Filmer:
     def __init__(self, results: Path, seeds: list[int], fps: float) -> None:
         self.results, self.seeds, self.fps = Path(results), seeds, fps
         self.frames: dict[int, list[np.ndarray]] = {}
-        self.written: list[Path] = []
 
     def frame(self, k: int, t: int, image: np.ndarray) -> None:
-        if t == 0:
+        if t == 0 or k not in self.frames:
             self.frames[k] = []             # an episode run again starts over
-        self.frames.setdefault(k, []).append(image)
+        self.frames[k].append(image)
 
     def episode_done(self, k: int) -> None:
         frames = self.frames.pop(k, None)
         if frames:
-            path = video_path(self.results, self.seeds[k])
-            write_gif(path, frames, self.fps)
-            self.written.append(path)
+            write_gif(video_path(self.results, self.seeds[k]), frames, self.fps)

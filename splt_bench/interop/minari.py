@@ -76,7 +76,7 @@ def export_minari(dataset: OfflineDataset, dataset_id: str | None = None,
                              "'minari[arrow]'") from None
     dataset_id = dataset_id or default_id(dataset)
     try:
-        parse_dataset_id(dataset_id)
+        namespace = parse_dataset_id(dataset_id)[0]
     except Exception as e:
         raise OptionsError(f"--id = {dataset_id!r} is not a Minari dataset id "
                            f"(NAMESPACE/NAME-vN): {e}") from None
@@ -93,14 +93,14 @@ def export_minari(dataset: OfflineDataset, dataset_id: str | None = None,
                              terminations=[False] * (len(ep.rewards) - 1) + [ep.terminated],
                              truncations=[False] * (len(ep.rewards) - 1) + [ep.truncated])
                for k, ep in enumerate(dataset.episodes())]
-    m = dataset.manifest
+    m, env = dataset.manifest, env_spec(dataset)
     root.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".splt-bench-export-", dir=root))
     try:
         with _datasets_path(staging), warnings.catch_warnings():
             warnings.filterwarnings("ignore", message="`author_email` is set to None")
             minari.create_dataset_from_buffers(
-                dataset_id, buffers, env=env_spec(dataset), eval_env=env_spec(dataset),
+                dataset_id, buffers, env=env, eval_env=env,
                 author="splt-bench",
                 algorithm_name=(
                     f"{m['generator']['recipe']['oracle']} oracle, recipe "
@@ -112,7 +112,6 @@ def export_minari(dataset: OfflineDataset, dataset_id: str | None = None,
                 data_format=data_format)
         final.parent.mkdir(parents=True, exist_ok=True)
         os.replace(staging / dataset_id, final)
-        namespace = parse_dataset_id(dataset_id)[0]
         if namespace is not None:
             with _datasets_path(root):
                 from minari.namespace import create_namespace, list_local_namespaces

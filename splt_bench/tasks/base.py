@@ -194,7 +194,7 @@ class TaskEnv(gym.Env):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode = {render_mode!r} should be None or 'rgb_array'")
         spec = get_spec(task or self.default_task) if not isinstance(task, TaskSpec) else task
-        self.task = spec.with_options(task_options) if task_options else spec
+        self.task = spec.with_options(task_options)
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": round(1.0 / self.task.dt)}
         self.vec = type(self).make_vec(self.task, 1)
