@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from splt_bench.core.errors import UnknownTaskError
 from splt_bench.core.seeding import episode_streams
 from splt_bench.data.generate import generate
 from splt_bench.oracles.brake_or_go import idm_acceleration
@@ -198,8 +199,9 @@ def _world_digest(env) -> str:
     return h.hexdigest()
 
 
-def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
-    """highway-leaderboard-v1 against stock highway-env on the same scenarios, in one run.
+def bench_highway(episodes: int = 3, steps: int = 150, task: str = "highway-leaderboard-v1"
+                  ) -> dict[str, Any]:
+    """A highway task against stock highway-env on the same scenarios, in one run.
 
     Stock: highway-env's ``Road`` and its ``Kinematics`` observation, with the task's config
     (vehicles, traffic model, frequencies, continuous actions). The task: ``FastRoad`` and the
@@ -210,9 +212,12 @@ def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
     from splt_bench.oracles.highway import autopilot
     from splt_bench.tasks.highway.env import TaskHighwayEnv
 
-    spec = get_spec("highway-leaderboard-v1")
+    spec = get_spec(task)
+    if spec.backend != "highway":
+        raise UnknownTaskError(f"bench highway: '{task}' is not a highway task")
     task_env, stock_env = TaskHighwayEnv(spec, fast=True), TaskHighwayEnv(spec, fast=False)
     policy = autopilot(spec)
+    privileged = getattr(policy, "privileged", False)
     task_time = stock_time = 0.0
     done_steps, mismatches = 0, 0
     for i in range(episodes):
@@ -220,6 +225,8 @@ def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
         stock_env.task_reset(i)
         policy.reset_batch(spec, [i])
         for _ in range(steps):
+            if privileged:
+                policy.see_privileged(task_env.privileged_state()[None])
             action = policy.act_batch(obs[None], np.ones(1, bool)).actions[0]
             started = time.perf_counter()
             result = task_env.task_step(action)
@@ -233,7 +240,8 @@ def bench_highway(episodes: int = 3, steps: int = 150) -> dict[str, Any]:
             if result.terminated or result.truncated:
                 break
     task_rate, stock_rate = done_steps / task_time, done_steps / stock_time
-    return {"episodes": episodes, "steps": done_steps, "vehicles": spec.params["vehicles"] + 1,
+    return {"task": task, "episodes": episodes, "steps": done_steps,
+            "vehicles": spec.params["vehicles"] + 1,
             "task_steps_per_s": round(task_rate, 1), "stock_steps_per_s": round(stock_rate, 1),
             "ratio": round(task_rate / stock_rate, 2), "world_mismatches": mismatches}
 

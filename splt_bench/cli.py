@@ -498,6 +498,37 @@ def tune_dt_target(
         json_file.write_text(json.dumps(report, indent=2) + "\n")
 
 
+@tune_app.command("autopilot")
+@_errors
+def tune_autopilot(
+    task: Annotated[str, typer.Option(help="task id")] = "highway-leaderboard-v2",
+    grid: Annotated[str, typer.Option(help="comma list of aggressiveness values")]
+    = "0,0.25,0.5,0.75,1",
+    episodes: Annotated[int, typer.Option(help="tuning episodes per value")] = 40,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write the table here")]
+    = None,
+) -> None:
+    """Pick the oracle's best preset, autopilot(t), on the tuning seeds."""
+    from splt_bench.core.io import atomic_write_json
+    from splt_bench.harness.tune import tune_autopilot as run
+
+    try:
+        values = tuple(float(g) for g in grid.split(","))
+    except ValueError:
+        raise SpltBenchError(f"--grid = {grid!r} should be a comma list") from None
+    report = run(task, values, episodes)
+    table = Table("aggressiveness", "success %", "driving score", "return", "collisions/km",
+                  "crashed %", title=f"autopilot presets on {episodes} tuning seeds of {task}")
+    for row in report["rows"]:
+        table.add_row(f"{row['aggressiveness']:g}", f"{row['success_rate']:.1f}",
+                      f"{row['driving_score']:.1f}", f"{row['return']:.1f}",
+                      f"{row['collisions_per_km']:.3f}", f"{row['crashed_pct']:.1f}")
+    out.print(table)
+    out.print(f"best: autopilot:aggressiveness={report['best_aggressiveness']:g}")
+    if json_file is not None:
+        atomic_write_json(json_file, report)
+
+
 JsonOut = Annotated[Path | None, typer.Option("--json", help="write figures here")]
 
 
@@ -543,10 +574,11 @@ def bench_nocrash(
 @_errors
 def bench_highway(
     episodes: Annotated[int, typer.Option(help="scenarios (seed i)")] = 3,
+    task: Annotated[str, typer.Option(help="a highway task")] = "highway-leaderboard-v1",
     json_file: JsonOut = None,
 ) -> None:
-    """highway-leaderboard-v1 steps/s against stock highway-env on the same scenarios."""
-    _bench("bench_highway", json_file, episodes)
+    """A highway task's steps/s against stock highway-env on the same scenarios."""
+    _bench("bench_highway", json_file, episodes, 150, task)
 
 
 @bench_app.command("isolation")

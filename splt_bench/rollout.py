@@ -78,6 +78,7 @@ class EpisodeRecord:
     predictions: np.ndarray | None = None   # (length,) predicted_return per decision, NaN
     trace: dict[str, np.ndarray] = field(default_factory=dict)   # name -> (length,), NaN
     prediction_terms: PredictionTerms | None = None   # what the predictions claim to be
+    faults: dict[int, str] = field(default_factory=dict)   # collision step -> who caused it
 
     @property
     def collisions(self) -> int:
@@ -118,7 +119,10 @@ class EpisodeRecord:
                 "terminated": self.terminated, "truncated": self.truncated,
                 "km": self.distance_m / 1000.0, "progress_m": self.progress_m,
                 "route_length_m": self.route_length_m, "goal_reached": self.goal_reached,
-                "events": [{"type": kind, "step": step} for kind, step in self.events],
+                "events": [{"type": kind, "step": step,
+                            **({"fault": self.faults[step]} if kind == COLLISION
+                               and step in self.faults else {})}
+                           for kind, step in self.events],
                 "clipped_actions": self.clipped_actions,
                 "predicted_return": self.predicted_return,
                 **self.decisions(),
@@ -264,6 +268,7 @@ class _Accumulator:
         self.route_length = np.full(n, spec.route_length_m)
         self.clipped = np.zeros(n, np.int64)
         self.events: list[list[tuple[str, int]]] = [[] for _ in range(n)]
+        self.faults: list[dict[int, str]] = [{} for _ in range(n)]
         self.goal = np.zeros(n, bool)
         self.has_goal = False
         self.terminated, self.truncated = np.zeros(n, bool), np.zeros(n, bool)
@@ -304,6 +309,10 @@ class _Accumulator:
         for kind, count in kinds:
             for slot in np.flatnonzero(live & (np.asarray(count) > 0)):
                 self.events[slot] += [(kind, t)] * int(count[slot])
+        if ev.fault is not None:
+            for slot in np.flatnonzero(live & (np.asarray(ev.collisions) > 0)):
+                if ev.fault[slot]:
+                    self.faults[slot][t] = str(ev.fault[slot])
         if ev.route_length_m is not None:
             self.route_length = np.where(live, ev.route_length_m, self.route_length)
         if ev.goal_reached is not None:
@@ -344,7 +353,7 @@ class _Accumulator:
                 failure=self.failure[k], trajectory=traj, rewards=self.rewards[k, :T].copy(),
                 predictions=self.predictions[k, :T].copy(),
                 trace={name: col[k, :T].copy() for name, col in self.trace.items()},
-                prediction_terms=self.terms)
+                prediction_terms=self.terms, faults=self.faults[k])
         return out
 
 
@@ -372,10 +381,13 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         shoot(b.live, 0)
         on_done(b.ended(np.ones(n, bool)))
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
+        truth = _privileged(agent, vec)
         for t in range(spec.max_steps):
             if not b.live.any():
                 break
             was_live = b.live.copy()
+            if truth is not None:
+                truth(vec.privileged_state())
             actions = _act(b, agent, obs, t)
             if actions is None:                           # the agent raised: all slots failed
                 on_done(b.ended(was_live))
@@ -395,6 +407,18 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
     finally:
         vec.close()
     return b.records(), b.lost
+
+
+def _privileged(agent: BatchAgent, vec) -> Callable[[np.ndarray], None] | None:
+    """The privileged autopilots' view of the simulator's truth: an oracle of this package
+    (``privileged = True``, defined in :mod:`splt_bench.oracles`) on a task whose vector form
+    reports ``privileged_state()`` gets it before each decision through ``see_privileged``.
+    No other agent does, so a scored agent only ever sees its observations."""
+    if getattr(agent, "privileged", False) is not True or not hasattr(vec, "privileged_state"):
+        return None
+    if not type(agent).__module__.startswith("splt_bench.oracles."):
+        return None
+    return agent.see_privileged
 
 
 def _reset_agent(b: _Accumulator, agent: BatchAgent) -> None:

@@ -69,8 +69,9 @@ n_w = 1
 
 
 def test_v1_specs_declare_features_and_model_defaults_beside_them():
-    for spec in list_tasks():
-        assert len(spec.features) == spec.obs_dim and not spec.declared_inline
+    for spec in list_tasks():           # later versions carry them in the spec itself
+        assert len(spec.features) == spec.obs_dim
+        assert spec.declared_inline == (spec.version > 1)
     toy = get_spec("brake-or-go-v1")
     assert [f.name for f in toy.features] == ["ego_x", "ego_v", "lead_x", "lead_v"]
     assert toy.feature("lead_v") == 3 and toy.model_defaults["splt"]["history"] == 5

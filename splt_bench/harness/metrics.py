@@ -11,7 +11,10 @@ in memory: ``splt-2`` changed the optimism gap only). Per episode (:func:`derive
 * driving score: route completion x the CARLA Leaderboard 1.0 infraction penalty
   (vehicle collision 0.60, pedestrian 0.50, static 0.65, red light 0.70, stop sign 0.80);
   0 for an agent failure;
-* collisions: the episode's collision events, plus one for an agent failure;
+* collisions: the episode's collision events, plus one for an agent failure. Tasks that record
+  who caused a collision (``fault`` on the event: ``"ego"`` or ``"other"``) get
+  ``collisions_per_km_by_fault`` in the summary; the score counts every collision, whoever
+  caused it, as CARLA does;
 * speed: km driven over the episode's simulated time; km as driven.
 
 A simulator failure is not the agent's fault: the episode keeps what it earned, is not a
@@ -208,6 +211,11 @@ def summarize(episodes: Sequence[dict[str, Any]]) -> dict[str, Any]:
     summary["infractions_per_km_by_type"] = {
         k: _stat(np.array([float(e["infractions"].get(k, 0)) for e in episodes]), km, "pooled")
         for k in kinds}
+    faults = sorted({e["fault"] for ep in episodes for e in ep["events"] if "fault" in e})
+    if faults:           # tasks that record who caused a collision (the score counts them all)
+        summary["collisions_per_km_by_fault"] = {f: _stat(np.array([float(sum(
+            e.get("fault") == f for e in ep["events"])) for ep in episodes]), km, "pooled")
+            for f in faults}
     lengths = _field(episodes, "length")
     summary["length"] = {"mean": float(lengths.mean()),
                          "std": float(lengths.std(ddof=1)) if len(lengths) > 1 else None}

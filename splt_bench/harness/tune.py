@@ -2,6 +2,8 @@
 
 ``tune_dt_target`` picks DT(t)'s return target, a fraction of the dataset's max return, as the
 paper did (toy grid 0.80, 0.81, ..., 0.90, 1.0), by mean return on the first tuning seeds.
+``tune_autopilot`` picks a task's best oracle preset ("autopilot(t)") by success, then driving
+score, on the first tuning seeds.
 """
 
 from __future__ import annotations
@@ -26,3 +28,22 @@ def tune_dt_target(task_id: str, checkpoint: str, fractions: tuple[float, ...] =
     best = max(rows, key=lambda r: (r["return"], -r["fraction"]))
     return {"task": task_id, "checkpoint": checkpoint, "episodes": episodes,
             "seeds": "tune", "rows": rows, "best_fraction": best["fraction"]}
+
+
+def tune_autopilot(task_id: str, grid: tuple[float, ...] = (0.0, 0.25, 0.5, 0.75, 1.0),
+                   episodes: int = 40) -> dict[str, Any]:
+    """Score ``autopilot:aggressiveness=g`` for each g of ``grid`` on the first ``episodes``
+    tuning seeds; the best is the highest success rate, then driving score, then the lower g."""
+    rows = []
+    for g in grid:
+        results = score(task_id, f"autopilot:aggressiveness={g}", episodes, split="tune",
+                        progress=False)
+        s, eps = results["summary"], results["episodes"]
+        rows.append({"aggressiveness": g, "success_rate": s["success_rate"]["mean"],
+                     "driving_score": s["driving_score"]["mean"], "return": s["return"]["mean"],
+                     "collisions_per_km": s["collisions_per_km"]["mean"],
+                     "collisions_per_km_by_fault": s.get("collisions_per_km_by_fault", {}),
+                     "crashed_pct": 100.0 * sum(e["collisions"] > 0 for e in eps) / len(eps)})
+    best = max(rows, key=lambda r: (r["success_rate"], r["driving_score"], -r["aggressiveness"]))
+    return {"task": task_id, "episodes": episodes, "seeds": "tune", "rows": rows,
+            "best_aggressiveness": best["aggressiveness"]}

@@ -25,12 +25,18 @@ def oracle_of(spec: TaskSpec) -> ModuleType:
     return importlib.import_module(ORACLES[spec.backend])
 
 
-def expert(spec: TaskSpec):
-    """The batched agent of the task's best data controller (``EXPERT`` parameters)."""
+def expert_params(spec: TaskSpec) -> dict:
+    """The parameters of the task's best data controller: ``EXPERTS[task id]`` where the oracle
+    module names the task, else its ``EXPERT``."""
     module = oracle_of(spec)
-    return module.autopilot(spec, **module.EXPERT)
+    return getattr(module, "EXPERTS", {}).get(spec.id, module.EXPERT)
+
+
+def expert(spec: TaskSpec):
+    """The batched agent of the task's best data controller."""
+    return oracle_of(spec).autopilot(spec, **expert_params(spec))
 
 
 def expert_label(spec: TaskSpec) -> str:
     """The expert as a built-in agent string, e.g. ``autopilot:aggressiveness=0.5``."""
-    return "autopilot" + "".join(f":{k}={v}" for k, v in oracle_of(spec).EXPERT.items())
+    return "autopilot" + "".join(f":{k}={v}" for k, v in expert_params(spec).items())

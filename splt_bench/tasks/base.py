@@ -40,6 +40,7 @@ class StepResult:
     collision: bool
     goal: bool
     infractions: dict[str, bool] = field(default_factory=dict)   # kind -> happened this step
+    fault: str = ""                 # who caused this step's collision: "ego", "other" or ""
 
 
 @dataclass
@@ -53,6 +54,7 @@ class StepEvents:
     infractions: dict[str, np.ndarray] = field(default_factory=dict)  # type -> count this step
     goal_reached: np.ndarray | None = None
     route_length_m: np.ndarray | None = None   # per-slot route length, where routes differ
+    fault: np.ndarray | None = None  # (N,) str: who caused the step's collision ("" unknown)
 
 
 @dataclass
@@ -103,6 +105,7 @@ class StepBuilder:
         self.distance, self.progress, self.speed = np.zeros(n), np.zeros(n), np.zeros(n)
         self.collisions, self.goal = np.zeros(n, np.int64), np.zeros(n, bool)
         self.infractions = {k: np.zeros(n, np.int64) for k in infractions}
+        self.fault = np.full(n, "", dtype=object)
 
     def add(self, slot: int, r: StepResult, obs: np.ndarray) -> bool:
         """Record slot's step (its observation into ``obs``); True when its episode ended."""
@@ -112,13 +115,15 @@ class StepBuilder:
         self.speed[slot], self.collisions[slot], self.goal[slot] = r.speed, int(r.collision), r.goal
         for kind, column in self.infractions.items():
             column[slot] = int(r.infractions[kind])
+        self.fault[slot] = r.fault
         return r.terminated or r.truncated
 
     def batch(self, obs: np.ndarray, route_length_m: np.ndarray | None = None,
               info: dict[str, np.ndarray] | None = None,
               failures: dict[int, str] | None = None) -> StepBatch:
         events = StepEvents(self.distance, self.progress, self.speed, self.collisions,
-                            self.infractions, self.goal, route_length_m)
+                            self.infractions, self.goal, route_length_m,
+                            self.fault if any(self.fault) else None)
         return StepBatch(obs.copy(), self.reward, self.terminated, self.truncated, events,
                          info or {}, failures or {})
 

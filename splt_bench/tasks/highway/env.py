@@ -30,10 +30,18 @@ from highway_env.road.road import Road, RoadNetwork
 from splt_bench.core.errors import OptionsError
 from splt_bench.tasks.base import StepResult
 from splt_bench.tasks.highway.fast_road import FastRoad
-from splt_bench.tasks.highway.observation import OBS_DIM, ego_frame, sector_observation
+from splt_bench.tasks.highway.observation import (
+    OBS_DIM,
+    collision_fault,
+    ego_frame,
+    privileged_state,
+    sector_observation,
+)
+from splt_bench.tasks.highway.traffic import Hazards
 from splt_bench.tasks.spec import TaskSpec
 
 TRAFFIC = "splt_bench.tasks.highway.traffic.StochasticIDMVehicle"
+HAZARD_TRAFFIC = "splt_bench.tasks.highway.traffic.HazardIDMVehicle"   # tasks with hazards
 LANE_WIDTH_M = float(AbstractLane.DEFAULT_WIDTH)   # the lanes of straight_road_network
 
 
@@ -64,8 +72,10 @@ class TaskHighwayEnv(HighwayEnv):
                        "steering_range": [-p["max_steer"], p["max_steer"]]},
             "lanes_count": p["lanes"], "vehicles_count": p["vehicles"],
             "duration": spec.max_steps * spec.dt,
-            "simulation_frequency": round(1 / spec.dt), "policy_frequency": round(1 / spec.dt),
-            "other_vehicles_type": TRAFFIC, "ego_spacing": p["ego_spacing"],
+            "simulation_frequency": p.get("simulation_hz", round(1 / spec.dt)),
+            "policy_frequency": round(1 / spec.dt),
+            "other_vehicles_type": HAZARD_TRAFFIC if "brake_rate" in p else TRAFFIC,
+            "ego_spacing": p["ego_spacing"],
             "vehicles_density": p["density"], "offroad_terminal": True,
         }
         super().__init__(config=config, render_mode=None)
@@ -85,6 +95,15 @@ class TaskHighwayEnv(HighwayEnv):
         self.road.frequency = self.config["simulation_frequency"]
         dial = self.task.dial                  # scales the traffic's random event rates
         self.road.event_scale = self.task.dial_value / dial.default if dial else 1.0
+        self.road.hazards = Hazards(self.p, self.road.event_scale) if "brake_rate" in self.p \
+            else None
+
+    def _create_vehicles(self) -> None:
+        super()._create_vehicles()
+        if not self.p.get("background_collisions", True):   # only the ego's collisions exist
+            for vehicle in self.road.vehicles:
+                if vehicle is not self.vehicle:
+                    vehicle.check_collisions = False
 
     def _info(self, obs, action=None) -> dict:
         return {}                       # the task's events come from task_step
@@ -95,6 +114,7 @@ class TaskHighwayEnv(HighwayEnv):
             raise OptionsError(f"{self.task.id}: unknown reset option '{sorted(options)[0]}' "
                                "(the scenario is the seed; there are no options)")
         obs, _ = self.reset(seed=seed)
+        self.road.ego = self.vehicle                   # what the hazards aim at
         self.x0 = self.x = float(self.vehicle.position[0])
         self.was_crashed, self.straddle_t, self.speeding_now = False, 0.0, False
         return obs
@@ -110,6 +130,8 @@ class TaskHighwayEnv(HighwayEnv):
         p, ego, dt = self.p, self.vehicle, self.task.dt
         self.time += dt
         before = ego.position.copy()
+        if self.road.hazards:              # the geometry a collision's fault is judged on
+            states = {id(v): (v.position.copy(), v.velocity) for v in self.road.vehicles}
         self._simulate(np.asarray(action, np.float64))
         obs = self.observation_type.observe()
         x = float(ego.position[0])
@@ -117,6 +139,7 @@ class TaskHighwayEnv(HighwayEnv):
         distance = float(np.linalg.norm(ego.position - before))
         _, _, lateral, _, forward = ego_frame(self.road, ego)
         collision = ego.crashed and not self.was_crashed
+        fault = collision_fault(self.road, ego, states) if collision and self.road.hazards else ""
         self.was_crashed = ego.crashed
         off_road = not ego.on_road
         straddling = abs(lateral) > p["straddle_offset_m"]
@@ -126,7 +149,8 @@ class TaskHighwayEnv(HighwayEnv):
         speeding = fast_now and not self.speeding_now
         self.speeding_now = fast_now
         goal = self.x - self.x0 >= self.task.route_length_m
-        reward = (forward / p["speed_limit"]
+        paid = forward if p.get("pay_above_limit", True) else min(forward, p["speed_limit"])
+        reward = (paid / p["speed_limit"]
                   - p["event_penalty"] * (collision or off_road))
         terminated = bool(ego.crashed or off_road or goal)
         truncated = bool(not terminated and self.time >= self.config["duration"] - 1e-9)
@@ -134,4 +158,8 @@ class TaskHighwayEnv(HighwayEnv):
                           float(ego.speed), collision,
                           bool(goal and not ego.crashed and not off_road),
                           {"off_road": off_road, "lane_departure": lane_departure,
-                           "speeding": speeding})
+                           "speeding": speeding}, fault)
+
+    def privileged_state(self) -> np.ndarray:
+        """The simulator's truth for a privileged autopilot (:data:`PRIVILEGED`)."""
+        return privileged_state(self.road, self.vehicle, self.p["sensing_range_m"])

@@ -66,3 +66,65 @@ def sector_observation(road, ego, range_m: float) -> np.ndarray:
             gap = 0.0 if k in (2, 6) else max(0.0, abs(ds[j]) - CAR_LENGTH)
             sectors[k] = (1.0, gap, v_long[j] - ego_long, v_long[j])
     return obs
+
+
+# The privileged state (tasks with hazards): for the lanes left of, at and right of the ego's,
+# the nearest vehicle ahead and behind that *occupies* the lane (is in it, or is changing into it:
+# a cut-in counts at once), with its true acceleration, and whether one is alongside.
+LANES = ("L", "C", "R")
+LANE_FIELDS = ("front_present", "front_gap", "front_speed", "front_accel", "back_present",
+               "back_gap", "back_speed", "alongside")
+PRIVILEGED = tuple(f"{lane}.{f}" for lane in LANES for f in LANE_FIELDS)
+
+
+def privileged_state(road, ego, range_m: float) -> np.ndarray:
+    """(len(PRIVILEGED),) the simulator's truth around the ego (see :data:`PRIVILEGED`)."""
+    lane, s_e, _, _, _ = ego_frame(road, ego)
+    out = np.zeros((len(LANES), len(LANE_FIELDS)))
+    out[:, 1] = out[:, 5] = range_m
+    others = [v for v in road.vehicles if v is not ego]
+    if not others:
+        return out.ravel()
+    pos = np.array([v.position for v in others]) - lane.start
+    ds = pos @ lane.direction - s_e
+    v_long = np.array([v.velocity for v in others]) @ lane.direction
+    accel = np.array([float(getattr(v, "action", {}).get("acceleration", 0.0)) for v in others])
+    here = np.array([v.lane_index[2] for v in others])
+    going = np.array([getattr(v, "target_lane_index", v.lane_index)[2] for v in others])
+    for k, rel in enumerate((-1, 0, 1)):
+        target = ego.lane_index[2] + rel
+        occupies = (here == target) | (going == target)
+        ahead = occupies & (ds > CAR_LENGTH) & (ds <= range_m + CAR_LENGTH)
+        behind = occupies & (ds < -CAR_LENGTH) & (ds >= -range_m - CAR_LENGTH)
+        out[k, 7] = float(np.any(occupies & (np.abs(ds) <= CAR_LENGTH)))
+        if ahead.any():
+            j = np.flatnonzero(ahead)[np.argmin(ds[ahead])]
+            out[k, :4] = (1.0, ds[j] - CAR_LENGTH, v_long[j], accel[j])
+        if behind.any():
+            j = np.flatnonzero(behind)[np.argmax(ds[behind])]
+            out[k, 4:7] = (1.0, -ds[j] - CAR_LENGTH, v_long[j])
+    return out.ravel()
+
+
+def collision_fault(road, ego, before: dict[int, tuple[np.ndarray, np.ndarray]]) -> str:
+    """Who caused the ego's collision: ``"ego"`` when it ran into the car ahead or moved sideways
+    into the other car, ``"other"`` when it was hit from behind or the other car moved into it.
+    The other car is the nearest crashed one; the geometry is the one at the start of the step
+    (``before``: id(vehicle) -> (position, velocity)), before the impact moved the cars. In line
+    (less than half a lane apart, neither moving across faster than 0.5 m/s) the follower
+    caused it; otherwise the one moving faster towards the other across the lanes."""
+    crashed = [v for v in road.vehicles if v is not ego and v.crashed]
+    if not crashed:
+        return "ego"                                   # off the road or into an object
+    other = min(crashed, key=lambda v: float(np.linalg.norm(v.position - ego.position)))
+    (p_ego, v_ego), (p_other, v_other) = before[id(ego)], before[id(other)]
+    lane = road.network.get_lane(ego.lane_index)
+    d = p_other - p_ego
+    ds, dl = float(d @ lane.direction), float(d @ lane.direction_lateral)
+    side = 1.0 if dl >= 0 else -1.0
+    towards_other = side * float(v_ego @ lane.direction_lateral)
+    towards_ego = -side * float(v_other @ lane.direction_lateral)
+    w = lane.width_at(lane.local_coordinates(p_ego)[0])
+    if abs(dl) < w / 2 and max(towards_other, towards_ego) < 0.5:
+        return "ego" if ds > 0 else "other"            # in line: the follower's
+    return "ego" if towards_other >= towards_ego else "other"

@@ -30,6 +30,11 @@ class HighwayVec(SerialVec):
     def make_sim(self, spec: TaskSpec) -> TaskHighwayEnv:
         return TaskHighwayEnv(spec)
 
+    def privileged_state(self) -> np.ndarray:
+        """(num_envs, len(PRIVILEGED)) the simulator's truth per slot, for the privileged
+        autopilots of tasks with hazards (the runner hands it to no other agent)."""
+        return np.stack([sim.privileged_state() for sim in self.sims[:self.num_envs]])
+
 
 class HighwayLeaderboardEnv(TaskEnv):
     """Single-episode Gymnasium form (``reset(seed=s)``; no options)."""
