@@ -32,6 +32,16 @@ def _drive(env, steps, action=(0.0, 0.0)):
     return out
 
 
+def _two_cars(task, seed):
+    """A reset env whose road holds only the ego and one other car."""
+    env = TaskHighwayEnv(task)
+    env.task_reset(seed)
+    ego = env.vehicle
+    car = next(v for v in env.road.vehicles if v is not ego)
+    env.road.vehicles = [ego, car]
+    return env, ego, car
+
+
 def test_decisions_at_5_hz_hold_two_frames(spec):
     env = TaskHighwayEnv(spec)
     env.task_reset(3)
@@ -73,11 +83,7 @@ def test_hazards_fire_replay_and_follow_the_dial(spec):
 
 
 def test_a_hard_brake_overrides_the_cars_idm(spec):
-    env = TaskHighwayEnv(spec)
-    env.task_reset(5)
-    ego = env.vehicle
-    car = next(v for v in env.road.vehicles if v is not ego)
-    env.road.vehicles = [ego, car]
+    env, ego, car = _two_cars(spec, 5)
     car.position = ego.position + np.array([30.0, 0.0])
     car.heading, car.speed, car.target_speed = ego.heading, 25.0, 25.0
     car.lane_index = car.target_lane_index = ego.lane_index
@@ -95,11 +101,7 @@ def _put(env, car, dx, speed):
 
 
 def test_collisions_record_who_caused_them(spec):
-    env = TaskHighwayEnv(spec.with_options({"hazard_scale": 0.0}))
-    env.task_reset(6)
-    ego = env.vehicle
-    car = next(v for v in env.road.vehicles if v is not ego)
-    env.road.vehicles = [ego, car]
+    env, ego, car = _two_cars(spec.with_options({"hazard_scale": 0.0}), 6)
     ego.speed = 25.0
     _put(env, car, 8.0, 0.0)                 # a stopped car just ahead: the ego runs into it
     car.hazard_t, car.hazard_decel = 10.0, 8.0
@@ -138,11 +140,7 @@ def test_the_reward_stops_paying_at_the_speed_limit(spec):
 
 
 def test_privileged_state_sees_a_cut_in_at_once(spec):
-    env = TaskHighwayEnv(spec.with_options({"hazard_scale": 0.0}))
-    env.task_reset(8)
-    ego = env.vehicle
-    car = next(v for v in env.road.vehicles if v is not ego)
-    env.road.vehicles = [ego, car]
+    env, ego, car = _two_cars(spec.with_options({"hazard_scale": 0.0}), 8)
     side = env.road.network.side_lanes(ego.lane_index)[0]
     lane = env.road.network.get_lane(side)
     s = lane.local_coordinates(ego.position)[0] + 12.0
