@@ -467,6 +467,14 @@ def sweep_dial(
     out.print(f"{len(report['points'])} points; results, dial-sweep.md/json/png in {out_dir}")
 
 
+def _comma_floats(option: str, text: str) -> tuple[float, ...]:
+    """A tuning grid given as a comma list of numbers."""
+    try:
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise SpltBenchError(f"{option} = {text!r} should be a comma list") from None
+
+
 @tune_app.command("dt-target")
 @_errors
 def tune_dt_target(
@@ -481,11 +489,7 @@ def tune_dt_target(
     """Pick DT(t)'s return target (a fraction of the dataset max) on the tuning seeds."""
     from splt_bench.harness.tune import tune_dt_target as run
 
-    try:
-        grid = tuple(float(f) for f in fractions.split(","))
-    except ValueError:
-        raise SpltBenchError(f"--fractions = {fractions!r} should be a comma list") from None
-    report = run(task, agent, grid, episodes)
+    report = run(task, agent, _comma_floats("--fractions", fractions), episodes)
     table = Table("fraction", "target return", "return", "success %",
                   title=f"DT target on {episodes} tuning seeds of {task}")
     for row in report["rows"]:
@@ -512,11 +516,7 @@ def tune_autopilot(
     from splt_bench.core.io import atomic_write_json
     from splt_bench.harness.tune import tune_autopilot as run
 
-    try:
-        values = tuple(float(g) for g in grid.split(","))
-    except ValueError:
-        raise SpltBenchError(f"--grid = {grid!r} should be a comma list") from None
-    report = run(task, values, episodes)
+    report = run(task, _comma_floats("--grid", grid), episodes)
     table = Table("aggressiveness", "success %", "driving score", "return", "collisions/km",
                   "crashed %", title=f"autopilot presets on {episodes} tuning seeds of {task}")
     for row in report["rows"]:

@@ -65,6 +65,7 @@ class TaskHighwayEnv(HighwayEnv):
     def __init__(self, spec: TaskSpec, fast: bool = True) -> None:
         p = spec.params
         self.task, self.fast, self.p = spec, fast, p
+        self.has_hazards = "brake_rate" in p           # the v2 tasks' hazards and faults
         config = {
             "observation": {"type": "Kinematics"},
             "action": {"type": "ContinuousAction",
@@ -74,7 +75,7 @@ class TaskHighwayEnv(HighwayEnv):
             "duration": spec.max_steps * spec.dt,
             "simulation_frequency": p.get("simulation_hz", round(1 / spec.dt)),
             "policy_frequency": round(1 / spec.dt),
-            "other_vehicles_type": HAZARD_TRAFFIC if "brake_rate" in p else TRAFFIC,
+            "other_vehicles_type": HAZARD_TRAFFIC if self.has_hazards else TRAFFIC,
             "ego_spacing": p["ego_spacing"],
             "vehicles_density": p["density"], "offroad_terminal": True,
         }
@@ -95,7 +96,7 @@ class TaskHighwayEnv(HighwayEnv):
         self.road.frequency = self.config["simulation_frequency"]
         dial = self.task.dial                  # scales the traffic's random event rates
         self.road.event_scale = self.task.dial_value / dial.default if dial else 1.0
-        self.road.hazards = Hazards(self.p, self.road.event_scale) if "brake_rate" in self.p \
+        self.road.hazards = Hazards(self.p, self.road.event_scale) if self.has_hazards \
             else None
 
     def _create_vehicles(self) -> None:
@@ -130,7 +131,7 @@ class TaskHighwayEnv(HighwayEnv):
         p, ego, dt = self.p, self.vehicle, self.task.dt
         self.time += dt
         before = ego.position.copy()
-        if self.road.hazards:              # the geometry a collision's fault is judged on
+        if self.has_hazards:               # the geometry a collision's fault is judged on
             states = {id(v): (v.position.copy(), v.velocity) for v in self.road.vehicles}
         self._simulate(np.asarray(action, np.float64))
         obs = self.observation_type.observe()
@@ -139,7 +140,7 @@ class TaskHighwayEnv(HighwayEnv):
         distance = float(np.linalg.norm(ego.position - before))
         _, _, lateral, _, forward = ego_frame(self.road, ego)
         collision = ego.crashed and not self.was_crashed
-        fault = collision_fault(self.road, ego, states) if collision and self.road.hazards else ""
+        fault = collision_fault(self.road, ego, states) if collision and self.has_hazards else ""
         self.was_crashed = ego.crashed
         off_road = not ego.on_road
         straddling = abs(lateral) > p["straddle_offset_m"]
