@@ -3,10 +3,12 @@ oracle and what the runner hands it."""
 
 import numpy as np
 import pytest
+from highway_env.road.road import RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
 from splt_bench.bench import _world_digest
 from splt_bench.core.agents import BatchAction
+from splt_bench.harness.leaderboard import Row, columns
 from splt_bench.harness.metrics import episode_record, summarize
 from splt_bench.oracles.highway import PrivilegedAutopilot, autopilot
 from splt_bench.rollout import run_episodes
@@ -127,6 +129,38 @@ def test_faults_reach_the_results_summary(spec):
     assert summary["collisions_per_km_by_fault"] == {"other": pytest.approx(5.0)}
     assert summary["collisions_per_km"]["mean"] == pytest.approx(5.0)   # every one counts
     assert "collisions_per_km_by_fault" not in summarize([episode_record(ok, spec)])
+
+
+def test_the_v2_table_shows_ego_caused_collisions_per_km(spec):
+    def episode(seed, events, failure=None):
+        return episode_record({
+            "seed": seed, "length": 10, "reward_sum": 5.0, "terminated": bool(events),
+            "truncated": False, "km": 0.5, "progress_m": 500.0, "route_length_m": 900.0,
+            "goal_reached": False, "events": events, "clipped_actions": 0,
+            "predicted_return": None, "prediction": None, "trace": {}, "failure": failure},
+            spec)
+    hit = [{"type": "collision", "step": 9, "fault": "ego"}]
+    struck = [{"type": "collision", "step": 9, "fault": "other"}]
+    failed = {"reason": "exception", "step": 3, "source": "agent"}
+    row = Row("x", "k", [{"episodes": [episode(0, hit), episode(1, struck),
+                                        episode(2, [], failed), episode(3, [])]}])
+    assert row.stats("collisions_per_km")["mean"] == pytest.approx(3 / 2.0)
+    assert row.stats("ego_collisions_per_km")["mean"] == pytest.approx(2 / 2.0)
+    assert "ego_collisions_per_km" in [c[0] for c in columns(TASK)]
+    assert "ego_collisions_per_km" not in [c[0] for c in columns("highway-leaderboard-v1")]
+
+
+def test_fast_lanes_find_the_closest_lane_as_highway_env_does(spec):
+    env = TaskHighwayEnv(spec)
+    env.task_reset(0)
+    network, lanes = env.road.network, env.road.straight
+    assert lanes is not None
+    rng = np.random.default_rng(0)
+    for _ in range(2000):
+        position = rng.uniform([-50.0, -6.0], [1200.0, 18.0])
+        heading = None if rng.random() < 0.2 else float(rng.normal(0, 1.5))
+        assert lanes.closest(position, heading) \
+            == RoadNetwork.get_closest_lane_index(network, position, heading)
 
 
 def test_the_reward_stops_paying_at_the_speed_limit(spec):

@@ -50,6 +50,9 @@ COLUMNS = (  # (summary key, header, decimals)
     ("infractions_per_km", "Infractions/km", 2),
     ("optimism_gap", "Optimism gap", 1),
 )
+EXTRA_COLUMNS = (  # shown for the tasks whose board.toml entry lists them in extra_columns
+    ("ego_collisions_per_km", "Ego-caused coll./km", 2),
+)
 DEFINITIONS = {
     "return": "sum of the task's rewards per episode; an agent failure also pays the task's "
               "event penalty",
@@ -60,6 +63,8 @@ DEFINITIONS = {
     "driving_score": "route completion x CARLA Leaderboard 1.0 infraction penalty (vehicle "
                      "collision 0.60, red light 0.70, ...); 0 for an agent failure",
     "collisions_per_km": "all collisions (an agent failure counts as one) over all km driven",
+    "ego_collisions_per_km": "collisions the ego caused (fault judged on the geometry before "
+                             "the step; an agent failure counts as one) over all km driven",
     "infractions_per_km": "all infractions (red light, lane departure, speeding, ...) over all "
                           "km driven",
     "optimism_gap": "mean over every decision of (the agent's predicted return - its realised "
@@ -163,8 +168,12 @@ def headline(task: str) -> list[str]:
 def columns(task: str) -> list[tuple[str, str, int]]:
     """The task's columns, headline metrics first."""
     first = headline(task)
-    by_key = {c[0]: c for c in COLUMNS}
-    return [by_key[k] for k in first] + [c for c in COLUMNS if c[0] not in first]
+    extra = [c for c in EXTRA_COLUMNS if c[0] in task_board(task).get("extra_columns", [])]
+    cols = []
+    for c in COLUMNS:                     # extras follow the collision rate they refine
+        cols += [c, *extra] if c[0] == "collisions_per_km" else [c]
+    by_key = {c[0]: c for c in cols}
+    return [by_key[k] for k in first] + [c for c in cols if c[0] not in first]
 
 
 def build_rows(files: list[Path]) -> dict[str, list[Row]]:
@@ -402,7 +411,7 @@ def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]],
              "<h2>Metrics</h2><table id='definitions'><tr><th>metric</th><th>definition</th>"
              "</tr>"]
     parts += [f"<tr><td>{esc(h)}</td><td style='text-align:left'>{esc(DEFINITIONS[k])}</td></tr>"
-              for k, h, _ in COLUMNS]
+              for k, h, _ in (*COLUMNS, *EXTRA_COLUMNS)]
     parts.append("</table>")
     for task, rows in tables.items():
         info, cols = task_board(task), columns(task)

@@ -69,6 +69,10 @@ METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
     "infractions_per_km": ("infraction_count", "pooled", None),
     "optimism_gap": ("optimism_gap", "per_decision", None),
 }
+# metrics only some tasks record (the leaderboard shows them where board.toml asks)
+EXTRA_METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
+    "ego_collisions_per_km": ("ego_collisions", "pooled", None),
+}
 RAW_KEYS = ("seed", "length", "reward_sum", "terminated", "truncated", "km", "progress_m",
             "route_length_m", "goal_reached", "events", "clipped_actions", "predicted_return",
             "prediction", "trace", "failure")
@@ -130,6 +134,9 @@ def _field(episodes: Sequence[dict[str, Any]], name: str) -> np.ndarray:
         return np.array([100.0 * e["success"] for e in episodes])
     if name == "infraction_count":
         return np.array([float(sum(e["infractions"].values())) for e in episodes])
+    if name == "ego_collisions":     # collisions the ego caused; its own failure is one
+        return np.array([float(sum(ev.get("fault") == "ego" for ev in e["events"])
+                               + agent_failed(e)) for e in episodes])
     if name == "optimism_gap":       # per episode: the sum of its decisions' gaps
         return np.array([p["decisions"] * (p["predicted_mean"] - p["realised_mean"])
                          for e in episodes if (p := e["prediction"]) is not None], np.float64)
@@ -250,7 +257,7 @@ def across_seeds(key: str, runs: Sequence[Sequence[dict[str, Any]]]
                  ) -> dict[str, float | None]:
     """One metric over several runs (training seeds): mean, std of the runs' values, and the
     95 % bootstrap interval stratified by run."""
-    name, how, _ = METRICS[key]
+    name, how, _ = METRICS[key] if key in METRICS else EXTRA_METRICS[key]
     data = [(_field(eps, name), _weights(eps, how)) for eps in runs]
     data = [(v, k) for v, k in data if len(v)]
     values = [_stat(v, k, how) for v, k in data]

@@ -10,6 +10,10 @@ every vehicle on the lane: O(N) per call, O(N^2) per frame) and in the pairwise 
   tie rules are kept (the front vehicle is the last of equal minima, the rear the first).
 * Collisions: ``handle_collisions`` is called for exactly the pairs (in the stock order) whose
   centre distance can pass its own spherical pre-check; the others would return at once.
+* Lane geometry: on straight lanes along +x (the task's), a lane frame is two subtractions
+  (see :class:`StraightLanes`), for ``get_closest_lane_index`` (every vehicle, every frame) and
+  the per-lane projections (all vehicles at once). ``bench highway`` checks the whole world
+  against stock after every step.
 
 Only for single-segment roads (``neighbour_vehicles_connected_lanes`` off), which is what the
 task builds; anything else falls back to the stock code.
@@ -18,10 +22,50 @@ task builds; anything else falls back to the stock code.
 from __future__ import annotations
 
 import numpy as np
+from highway_env.road.lane import AbstractLane, StraightLane
 from highway_env.road.road import Road
 from highway_env.vehicle.objects import Landmark
 
 _SLACK = 1e-6    # metres: vectorised distances may differ from np.linalg.norm in the last bit
+
+
+class StraightLanes:
+    """Every lane of a network of straight lanes along +x (``straight_road_network``).
+
+    On such a lane (direction exactly (1, 0), lateral (-0, 1)), ``local_coordinates`` is
+    ``(x - start_x, y - start_y)`` to the bit: each dot product adds an exact zero to an exact
+    product, with or without fused multiply-add. So the lane frame costs two subtractions.
+    """
+
+    def __init__(self, network, lanes: list) -> None:
+        self.index = [(a, b, i) for a, ends in network.graph.items()
+                      for b, ls in ends.items() for i in range(len(ls))]
+        self.k = {ix: k for k, ix in enumerate(self.index)}
+        self.rows = [(float(lane.start[0]), float(lane.start[1]), lane.length, lane.heading)
+                     for lane in lanes]
+        self.half_width = [lane.width / 2 for lane in lanes]
+
+    @staticmethod
+    def of(network) -> StraightLanes | None:
+        lanes = [network.get_lane((a, b, i)) for a, ends in network.graph.items()
+                 for b, ls in ends.items() for i in range(len(ls))]
+        along_x = all(type(lane) is StraightLane and lane.direction[0] == 1.0
+                      and lane.direction[1] == 0.0 for lane in lanes)
+        return StraightLanes(network, lanes) if along_x else None
+
+    def closest(self, position, heading=None):
+        """``RoadNetwork.get_closest_lane_index``: the first lane of least
+        ``AbstractLane.distance_with_heading``, term by term in the stock order."""
+        x, y = float(position[0]), float(position[1])
+        best = best_k = None
+        for k, (sx, sy, length, lane_heading) in enumerate(self.rows):
+            s, r = x - sx, y - sy
+            d = abs(r) + max(s - length, 0) + max(0 - s, 0)
+            if heading is not None:
+                d = d + 1.0 * np.abs(((heading - lane_heading) + np.pi) % (2 * np.pi) - np.pi)
+            if best is None or d < best:
+                best, best_k = d, k
+        return self.index[best_k]
 
 
 class FastRoad(Road):
@@ -30,13 +74,17 @@ class FastRoad(Road):
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self._lanes: dict = {}
+        self._others: tuple | None = None      # this frame's (non-landmark objects, positions)
+        self.straight = StraightLanes.of(self.network)
+        if self.straight is not None:
+            self.network.get_closest_lane_index = self.straight.closest
 
     def act(self) -> None:
-        self._lanes = {}
+        self._lanes, self._others = {}, None
         super().act()
 
     def step(self, dt: float) -> None:
-        self._lanes = {}
+        self._lanes, self._others = {}, None
         for vehicle in self.vehicles:
             vehicle.step(dt)
         vehicles = self.vehicles
@@ -59,15 +107,32 @@ class FastRoad(Road):
         cached = self._lanes.get(lane_index)
         if cached is None:
             lane = self.network.get_lane(lane_index)
-            entries = []
-            for v in self.vehicles + self.objects:
-                if isinstance(v, Landmark):
-                    continue
-                s_v, lat_v = lane.local_coordinates(v.position)
-                if lane.on_lane(v.position, s_v, lat_v, margin=1):
-                    entries.append((s_v, v))
+            if self.straight is None:
+                entries = []
+                for v in self.vehicles + self.objects:
+                    if isinstance(v, Landmark):
+                        continue
+                    s_v, lat_v = lane.local_coordinates(v.position)
+                    if lane.on_lane(v.position, s_v, lat_v, margin=1):
+                        entries.append((s_v, v))
+            else:
+                entries = self._on_lane(lane_index)
             cached = self._lanes[lane_index] = (lane, entries)
         return cached
+
+    def _on_lane(self, lane_index) -> list:
+        """(s, object) of every non-landmark object on the lane with margin 1, in the stock
+        order, as ``AbstractLane.on_lane(position, s, lateral, margin=1)`` decides."""
+        if self._others is None:
+            others = [v for v in self.vehicles + self.objects if not isinstance(v, Landmark)]
+            self._others = (others, np.array([v.position for v in others]).reshape(-1, 2))
+        others, positions = self._others
+        k = self.straight.k[lane_index]
+        sx, sy, length, _ = self.straight.rows[k]
+        s, r = positions[:, 0] - sx, positions[:, 1] - sy
+        vl = AbstractLane.VEHICLE_LENGTH
+        on = (np.abs(r) <= self.straight.half_width[k] + 1) & (-vl <= s) & (s < length + vl)
+        return [(float(s[i]), others[i]) for i in np.flatnonzero(on)]
 
     def neighbour_vehicles(self, vehicle, lane_index=None):
         if self.neighbour_vehicles_connected_lanes:
@@ -76,7 +141,8 @@ class FastRoad(Road):
         if not lane_index:
             return None, None
         lane, entries = self._projections(lane_index)
-        s = lane.local_coordinates(vehicle.position)[0]
+        s = lane.local_coordinates(vehicle.position)[0] if self.straight is None \
+            else float(vehicle.position[0]) - self.straight.rows[self.straight.k[lane_index]][0]
         s_front = s_rear = None
         v_front = v_rear = None
         for s_v, v in entries:
