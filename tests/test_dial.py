@@ -2,6 +2,7 @@
 on score and generate, recorded in results and manifests, and swept by `sweep-dial`."""
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -12,6 +13,8 @@ from splt_bench.harness.score import score
 from splt_bench.harness.sweep import parse_values, sweep_dial
 from splt_bench.tasks import get_spec, list_tasks
 from splt_bench.tasks.brake_or_go import brakes, eval_options
+
+DIAL_SWEEPS = Path(__file__).resolve().parent.parent / "leaderboard" / "dial"
 
 
 def test_every_task_declares_a_dial_and_checks_its_options():
@@ -113,13 +116,12 @@ def test_sweep_dial_keeps_scored_points_and_adds_agents(tmp_path):
                    episodes=4, progress=False)
 
 
-def test_committed_dial_sweep_is_regenerated_from_its_results():
-    from pathlib import Path
-
+@pytest.mark.parametrize("task", sorted(p.name for p in DIAL_SWEEPS.iterdir() if p.is_dir()))
+def test_committed_dial_sweep_is_regenerated_from_its_results(task):
     from splt_bench.core.io import dumps_json
     from splt_bench.harness.sweep import aggregate, markdown
 
-    root = Path(__file__).resolve().parent.parent / "leaderboard" / "dial" / "brake-or-go-v1"
+    root = DIAL_SWEEPS / task
     committed = json.loads((root / "dial-sweep.json").read_text())
     files = sorted((root / "results").rglob("*.json"))
     assert len(files) == len(committed["agents"]) * len(committed["values"])
