@@ -118,13 +118,18 @@ def test_collisions_record_who_caused_them(spec):
     assert hit.fault == "other"
 
 
+def _raw(**changes):
+    """A hand-built episode's raw facts: 10 steps, 100 m, one collision caused by another car."""
+    return {"seed": 0, "length": 10, "reward_sum": 5.0, "terminated": True, "truncated": False,
+            "km": 0.1, "progress_m": 100.0, "route_length_m": 900.0, "goal_reached": False,
+            "events": [{"type": "collision", "step": 9, "fault": "other"}],
+            "clipped_actions": 0, "predicted_return": None, "prediction": None, "trace": {},
+            "failure": None, **changes}
+
+
 def test_faults_reach_the_results_summary(spec):
-    raw = {"seed": 0, "length": 10, "reward_sum": 5.0, "terminated": True, "truncated": False,
-           "km": 0.1, "progress_m": 100.0, "route_length_m": 900.0, "goal_reached": False,
-           "events": [{"type": "collision", "step": 9, "fault": "other"}],
-           "clipped_actions": 0, "predicted_return": None, "prediction": None, "trace": {},
-           "failure": None}
-    ok = {**raw, "seed": 1, "events": []}
+    raw = _raw()
+    ok = _raw(seed=1, events=[])
     summary = summarize([episode_record(raw, spec), episode_record(ok, spec)])
     assert summary["collisions_per_km_by_fault"] == {"other": pytest.approx(5.0)}
     assert summary["collisions_per_km"]["mean"] == pytest.approx(5.0)   # every one counts
@@ -133,12 +138,8 @@ def test_faults_reach_the_results_summary(spec):
 
 def test_the_v2_table_shows_ego_caused_collisions_per_km(spec):
     def episode(seed, events, failure=None):
-        return episode_record({
-            "seed": seed, "length": 10, "reward_sum": 5.0, "terminated": bool(events),
-            "truncated": False, "km": 0.5, "progress_m": 500.0, "route_length_m": 900.0,
-            "goal_reached": False, "events": events, "clipped_actions": 0,
-            "predicted_return": None, "prediction": None, "trace": {}, "failure": failure},
-            spec)
+        return episode_record(_raw(seed=seed, terminated=bool(events), km=0.5, progress_m=500.0,
+                                   events=events, failure=failure), spec)
     hit = [{"type": "collision", "step": 9, "fault": "ego"}]
     struck = [{"type": "collision", "step": 9, "fault": "other"}]
     failed = {"reason": "exception", "step": 3, "source": "agent"}

@@ -37,35 +37,35 @@ class StraightLanes:
     product, with or without fused multiply-add. So the lane frame costs two subtractions.
     """
 
-    def __init__(self, network, lanes: list) -> None:
-        self.index = [(a, b, i) for a, ends in network.graph.items()
-                      for b, ls in ends.items() for i in range(len(ls))]
-        self.k = {ix: k for k, ix in enumerate(self.index)}
-        self.rows = [(float(lane.start[0]), float(lane.start[1]), lane.length, lane.heading)
-                     for lane in lanes]
-        self.half_width = [lane.width / 2 for lane in lanes]
+    def __init__(self, lanes: dict) -> None:
+        # lane index -> (start x, start y, length, heading, half width), in the network's order
+        self.lanes = {ix: (float(lane.start[0]), float(lane.start[1]), lane.length,
+                           lane.heading, lane.width / 2) for ix, lane in lanes.items()}
 
     @staticmethod
     def of(network) -> StraightLanes | None:
-        lanes = [network.get_lane((a, b, i)) for a, ends in network.graph.items()
-                 for b, ls in ends.items() for i in range(len(ls))]
+        lanes = {(a, b, i): lane for a, ends in network.graph.items()
+                 for b, ls in ends.items() for i, lane in enumerate(ls)}
         along_x = all(type(lane) is StraightLane and lane.direction[0] == 1.0
-                      and lane.direction[1] == 0.0 for lane in lanes)
-        return StraightLanes(network, lanes) if along_x else None
+                      and lane.direction[1] == 0.0 for lane in lanes.values())
+        return StraightLanes(lanes) if along_x else None
+
+    def longitudinal(self, lane_index, position) -> float:
+        return float(position[0]) - self.lanes[lane_index][0]
 
     def closest(self, position, heading=None):
         """``RoadNetwork.get_closest_lane_index``: the first lane of least
         ``AbstractLane.distance_with_heading``, term by term in the stock order."""
         x, y = float(position[0]), float(position[1])
-        best = best_k = None
-        for k, (sx, sy, length, lane_heading) in enumerate(self.rows):
+        best = best_index = None
+        for index, (sx, sy, length, lane_heading, _) in self.lanes.items():
             s, r = x - sx, y - sy
             d = abs(r) + max(s - length, 0) + max(0 - s, 0)
             if heading is not None:
                 d = d + 1.0 * np.abs(((heading - lane_heading) + np.pi) % (2 * np.pi) - np.pi)
             if best is None or d < best:
-                best, best_k = d, k
-        return self.index[best_k]
+                best, best_index = d, index
+        return best_index
 
 
 class FastRoad(Road):
@@ -107,32 +107,28 @@ class FastRoad(Road):
         cached = self._lanes.get(lane_index)
         if cached is None:
             lane = self.network.get_lane(lane_index)
+            others, positions = self._frame_objects()
             if self.straight is None:
                 entries = []
-                for v in self.vehicles + self.objects:
-                    if isinstance(v, Landmark):
-                        continue
+                for v in others:
                     s_v, lat_v = lane.local_coordinates(v.position)
                     if lane.on_lane(v.position, s_v, lat_v, margin=1):
                         entries.append((s_v, v))
-            else:
-                entries = self._on_lane(lane_index)
+            else:        # AbstractLane.on_lane(position, s, lateral, margin=1), all at once
+                sx, sy, length, _, half_width = self.straight.lanes[lane_index]
+                s, r = positions[:, 0] - sx, positions[:, 1] - sy
+                vl = AbstractLane.VEHICLE_LENGTH
+                on = (np.abs(r) <= half_width + 1) & (-vl <= s) & (s < length + vl)
+                entries = [(float(s[i]), others[i]) for i in np.flatnonzero(on)]
             cached = self._lanes[lane_index] = (lane, entries)
         return cached
 
-    def _on_lane(self, lane_index) -> list:
-        """(s, object) of every non-landmark object on the lane with margin 1, in the stock
-        order, as ``AbstractLane.on_lane(position, s, lateral, margin=1)`` decides."""
+    def _frame_objects(self) -> tuple[list, np.ndarray]:
+        """This frame's non-landmark objects, in the stock order, and their (N, 2) positions."""
         if self._others is None:
             others = [v for v in self.vehicles + self.objects if not isinstance(v, Landmark)]
             self._others = (others, np.array([v.position for v in others]).reshape(-1, 2))
-        others, positions = self._others
-        k = self.straight.k[lane_index]
-        sx, sy, length, _ = self.straight.rows[k]
-        s, r = positions[:, 0] - sx, positions[:, 1] - sy
-        vl = AbstractLane.VEHICLE_LENGTH
-        on = (np.abs(r) <= self.straight.half_width[k] + 1) & (-vl <= s) & (s < length + vl)
-        return [(float(s[i]), others[i]) for i in np.flatnonzero(on)]
+        return self._others
 
     def neighbour_vehicles(self, vehicle, lane_index=None):
         if self.neighbour_vehicles_connected_lanes:
@@ -142,7 +138,7 @@ class FastRoad(Road):
             return None, None
         lane, entries = self._projections(lane_index)
         s = lane.local_coordinates(vehicle.position)[0] if self.straight is None \
-            else float(vehicle.position[0]) - self.straight.rows[self.straight.k[lane_index]][0]
+            else self.straight.longitudinal(lane_index, vehicle.position)
         s_front = s_rear = None
         v_front = v_rear = None
         for s_v, v in entries:
