@@ -14,7 +14,7 @@ from splt_bench.core.seeding import episode_streams
 from splt_bench.data.generate import generate
 from splt_bench.oracles.brake_or_go import idm_acceleration
 from splt_bench.tasks.brake_or_go import BrakeOrGoEnv
-from splt_bench.tasks.registry import get_spec
+from splt_bench.tasks.registry import get_spec, max_envs
 
 TOY = "brake-or-go-v1"
 
@@ -272,3 +272,57 @@ def bench_isolation(episodes: int = 200, repeats: int = 3) -> dict[str, Any]:
     figures["ratio"] = round(figures["isolated_us_per_step"] / figures["in_process_us_per_step"],
                              2)
     return figures
+
+
+class _TimedAgent:
+    """A batched agent that adds up the wall time of its ``act_batch`` calls (for an isolated
+    agent this includes the pipe to its worker); every other attribute is the agent's."""
+
+    def __init__(self, agent: Any) -> None:
+        self._agent, self.calls, self.seconds = agent, 0, 0.0
+
+    def act_batch(self, observations: np.ndarray, live: np.ndarray) -> Any:
+        started = time.perf_counter()
+        try:
+            return self._agent.act_batch(observations, live)
+        finally:
+            self.seconds += time.perf_counter() - started
+            self.calls += 1
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._agent, name)
+
+
+def bench_score(task_id: str, agent: str, episodes: int = 25, batch_size: int = 256,
+                isolate: bool = True) -> dict[str, Any]:
+    """Scoring throughput of an agent on a task's first ``episodes`` evaluation seeds, as
+    ``splt-bench score`` runs it, with the wall time split into the agent's decisions and the
+    rest (simulator workers, their pipes, the runner)."""
+    import dataclasses
+
+    from splt_bench.harness.isolation import load_agent
+    from splt_bench.harness.score import score
+
+    spec = get_spec(task_id)
+    loaded = load_agent(agent, spec, 30.0, isolate)
+    timed = _TimedAgent(loaded.agent)
+    started = time.perf_counter()
+    try:
+        results = score(task_id, dataclasses.replace(loaded, agent=timed), episodes,
+                        batch_size=batch_size, progress=False)
+    finally:
+        getattr(loaded.agent, "close", lambda: None)()
+    wall = time.perf_counter() - started
+    decisions = sum(e["length"] for e in results["episodes"])
+    cap = max_envs(spec)
+    return {"task": task_id, "agent": agent, "episodes": episodes,
+            "episodes_at_once": min(batch_size, cap) if cap else batch_size,
+            "isolated": isolate, "wall_s": round(wall, 3),
+            "episodes_per_min": round(60 * episodes / wall, 2),
+            "decisions": decisions, "decisions_per_s": round(decisions / wall, 1),
+            "agent_calls": timed.calls,
+            "episodes_per_agent_call": round(decisions / max(timed.calls, 1), 2),
+            "agent_ms_per_call": round(1e3 * timed.seconds / max(timed.calls, 1), 2),
+            "agent_s": round(timed.seconds, 3), "rest_s": round(wall - timed.seconds, 3),
+            "agent_share": round(timed.seconds / wall, 3),
+            "minutes_per_100_episodes": round(100 * wall / episodes / 60, 2)}

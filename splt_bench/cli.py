@@ -581,6 +581,24 @@ def bench_highway(
     _bench("bench_highway", json_file, episodes, 150, task)
 
 
+@bench_app.command("score")
+@_errors
+def bench_score(
+    agent: Annotated[str, typer.Option(help="an agent as `score --agent` takes it")],
+    task: Annotated[str, typer.Option(help="task id")] = "nocrash-test-v1",
+    episodes: Annotated[int, typer.Option(help="first N evaluation seeds")] = 25,
+    batch_size: Annotated[int, typer.Option(help="episodes run at once (the task may cap it)")
+                          ] = 256,
+    isolate: Annotated[bool, typer.Option(help="run the agent in a worker process, as "
+                                               "`score` does")] = True,
+    json_file: JsonOut = None,
+) -> None:
+    """Scoring throughput: episodes per minute for an agent on a task, agent time vs the rest."""
+    _positive("--episodes", episodes)
+    _positive("--batch-size", batch_size)
+    _bench("bench_score", json_file, task, agent, episodes, batch_size, isolate)
+
+
 @bench_app.command("isolation")
 @_errors
 def bench_isolation(

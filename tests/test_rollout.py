@@ -130,3 +130,16 @@ def test_runner_records_trajectories_as_applied(fake):
     assert traj.observations.shape == (7, fake.obs_dim) and traj.actions.shape == (6, 1)
     assert np.all(traj.actions == 1.0)          # clipped to the action space, as applied
     assert traj.events["infraction_red_light"].tolist() == [0, 1, 0, 0, 0, 0]
+
+
+def test_bench_score_splits_the_wall_time_between_the_agent_and_the_rest():
+    from splt_bench.bench import bench_score
+    from splt_bench.harness.score import score
+
+    figures = bench_score("brake-or-go-v1", "autopilot", episodes=4)
+    plain = score("brake-or-go-v1", "autopilot", 4, progress=False)
+    lengths = [e["length"] for e in plain["episodes"]]
+    assert figures["decisions"] == sum(lengths)
+    assert figures["agent_calls"] == max(lengths)          # the 4 episodes run in one batch
+    assert 0 < figures["agent_s"] <= figures["wall_s"]
+    assert figures["episodes_per_min"] > 0

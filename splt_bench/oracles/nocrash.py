@@ -6,6 +6,16 @@ drops under a threshold, and stop for a red or yellow light when it can stop com
 Steering: pure pursuit on the observed heading error to the look-ahead point. Each episode
 draws an aggressiveness ``g`` in [0, 1] that moves every parameter linearly from the cautious
 preset (g = 0) to the aggressive one (g = 1).
+
+Two families, chosen by the spec's ``autopilot`` parameter:
+
+- v1 (no ``autopilot`` key): decides whether it can stop with a 2 m margin before the line, so
+  an ego creeping up to a red light finds itself "unable to stop" a couple of metres short and
+  drives through (all 36 failures of the v1 data). Kept unchanged: its data is published.
+- ``autopilot = "stop-line"`` (v2): brakes for every red or yellow light it can still stop before
+  at its braking limit, measured to the stop line itself, so a car that stopped stays stopped;
+  its aggressiveness spread comes from the time-to-collision controller (the paper's
+  autopilots: "always immediately brake if they are too close to a red light").
 """
 
 from __future__ import annotations
@@ -13,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from splt_bench.core.agents import BatchAction
+from splt_bench.core.errors import SpecError
 from splt_bench.oracles.presets import PresetAutopilot
 from splt_bench.tasks.spec import TaskSpec
 
@@ -50,11 +61,7 @@ class AutopilotPolicy(PresetAutopilot):
         closing = speed - lead_speed
         ttc = np.where(closing > 1e-3, gap / np.maximum(closing, 1e-3), np.inf)
         target = np.where(has_leader & (ttc < p["ttc_brake_s"]), 0.0, target)
-        room = light - LIGHT_MARGIN_M
-        can_stop = speed ** 2 / (2 * MAX_DECEL) <= np.maximum(room, 0.0) + 0.5
-        stop_speed = np.sqrt(2 * p["stop_decel"] * np.maximum(room, 0.0))
-        target = np.where((light < self.range) & can_stop, np.minimum(target, stop_speed),
-                          target)
+        target = self.light_rule(target, speed, light)
         curvature = 2 * np.sin(np.abs(heading)) / self.lookahead          # pure pursuit
         target = np.minimum(target, np.sqrt(p["lateral_accel"] / np.maximum(curvature, 1e-6)))
         steer = np.arctan(self.wheelbase * curvature) * np.sign(heading)
@@ -64,10 +71,55 @@ class AutopilotPolicy(PresetAutopilot):
             action[target < STOP_SPEED, 0] = -1.0      # a stop is a stop, noise or not
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
+    def light_rule(self, target: np.ndarray, speed: np.ndarray, light: np.ndarray) -> np.ndarray:
+        """v1: stop for a red or yellow light if it can stop 2 m (less 0.5) before the line."""
+        room = light - LIGHT_MARGIN_M
+        can_stop = speed ** 2 / (2 * MAX_DECEL) <= np.maximum(room, 0.0) + 0.5
+        stop_speed = np.sqrt(2 * self.params["stop_decel"] * np.maximum(room, 0.0))
+        return np.where((light < self.range) & can_stop, np.minimum(target, stop_speed), target)
 
-# the built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5); the data recipe
-autopilot = AutopilotPolicy
-dataset_policy = AutopilotPolicy.dataset_policy
+
+#                    cautious, aggressive (v2: the spread is in the TTC controller)
+STOP_LINE_PRESETS = {"desired_speed": (7.0, 11.11),
+                     "headway_s": (2.0, 0.6),
+                     "min_gap_m": (4.0, 0.75),
+                     "ttc_brake_s": (4.0, 1.0),
+                     "stop_decel": (2.0, 3.0),
+                     "lateral_accel": (1.5, 4.0)}
+
+
+class StopLineAutopilot(AutopilotPolicy):
+    """v2: brakes for every red or yellow light it can stop before (see the module notes)."""
+
+    PRESETS = STOP_LINE_PRESETS
+
+    def light_rule(self, target: np.ndarray, speed: np.ndarray, light: np.ndarray) -> np.ndarray:
+        stoppable = speed ** 2 / (2 * MAX_DECEL) <= light       # at the braking limit, to the line
+        stop_speed = np.sqrt(2 * self.params["stop_decel"] *
+                             np.maximum(light - LIGHT_MARGIN_M, 0.0))
+        return np.where((light < self.range) & stoppable, np.minimum(target, stop_speed), target)
+
+
+FAMILIES = {None: AutopilotPolicy, "stop-line": StopLineAutopilot}
+
+
+def family(spec: TaskSpec) -> type[AutopilotPolicy]:
+    """The task's autopilot family (the spec's ``autopilot`` parameter; none is v1's)."""
+    name = spec.params.get("autopilot")
+    if name not in FAMILIES:
+        raise SpecError(f"{spec.id}: params.autopilot = {name!r} is not one of "
+                        f"{', '.join(repr(k) for k in FAMILIES if k)}")
+    return FAMILIES[name]
+
+
+def autopilot(spec: TaskSpec, **params) -> AutopilotPolicy:
+    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
+    return family(spec)(spec, **params)
+
+
+def dataset_policy(spec: TaskSpec, recipe, oracle_rngs, noise_rngs):
+    """The data recipe's autopilots (see :meth:`PresetAutopilot.dataset_policy`)."""
+    return family(spec).dataset_policy(spec, recipe, oracle_rngs, noise_rngs)
 
 # The controller the DT(e) target refers to (the best preset of the data, see the task card).
 EXPERT = {"aggressiveness": 0.5}

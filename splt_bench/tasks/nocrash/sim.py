@@ -64,10 +64,13 @@ class NoCrashParams:
     event_penalty: float
     timeout_speed: float      # m/s: the route timeout is length / this + timeout_extra_s
     timeout_extra_s: float
+    full_brake_below: float = 0.0   # m/s: a smaller target speed is a full brake (v2: 5 km/h)
 
     @classmethod
     def from_spec(cls, spec: TaskSpec) -> NoCrashParams:
-        return cls(**{k: spec.params[k] for k in cls.__dataclass_fields__})
+        optional = {"full_brake_below"}         # v1 specs do not have them
+        return cls(**{k: spec.params[k] for k in cls.__dataclass_fields__
+                      if k in spec.params or k not in optional})
 
 
 class _Centreline:
@@ -184,7 +187,11 @@ class NoCrashSim:
 
     def _step(self, a_speed: float, a_steer: float) -> StepResult:
         sumo, p = self.sumo, self.p
-        sumo.vehicle.setSpeed(EGO, (a_speed + 1.0) / 2.0 * p.max_speed)
+        target = (a_speed + 1.0) / 2.0 * p.max_speed
+        # the reference's longitudinal controller: under 5 km/h it brakes fully (v2 tasks)
+        if target < p.full_brake_below:
+            target = 0.0
+        sumo.vehicle.setSpeed(EGO, target)
         light = self._light                       # read by the last observation
         red_ahead = light[0][2] if light and light[0][3] in RED else None
         goal = self.advance()
