@@ -13,8 +13,9 @@ from splt_bench.core.errors import UnknownTaskError
 from splt_bench.core.seeding import episode_streams
 from splt_bench.data.generate import generate
 from splt_bench.oracles.brake_or_go import idm_acceleration
+from splt_bench.rollout import episodes_at_once
 from splt_bench.tasks.brake_or_go import BrakeOrGoEnv
-from splt_bench.tasks.registry import get_spec, max_envs
+from splt_bench.tasks.registry import get_spec
 
 TOY = "brake-or-go-v1"
 
@@ -314,9 +315,8 @@ def bench_score(task_id: str, agent: str, episodes: int = 25, batch_size: int = 
         getattr(loaded.agent, "close", lambda: None)()
     wall = time.perf_counter() - started
     decisions = sum(e["length"] for e in results["episodes"])
-    cap = max_envs(spec)
     return {"task": task_id, "agent": agent, "episodes": episodes,
-            "episodes_at_once": min(batch_size, cap) if cap else batch_size,
+            "episodes_at_once": episodes_at_once(spec, batch_size),
             "isolated": isolate, "wall_s": round(wall, 3),
             "episodes_per_min": round(60 * episodes / wall, 2),
             "decisions": decisions, "decisions_per_s": round(decisions / wall, 1),

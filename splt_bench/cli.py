@@ -314,6 +314,20 @@ def inspect(
     out.print(f"predicted r + γV spread across world latents: {rs['mean']:.3f} (the data's "
               f"5-95 % value range is {rs['value_range_5_95']:.3f}; {share} of it)",
               highlight=False)
+    fails = report["failures"]
+    if fails is None:
+        out.print("no failure steps (terminal steps with a negative reward) in the dataset")
+    else:
+        for head, at in (("reward", "r_t at"), ("value", "V_t-1 before")):
+            if fails[f"predicted_{head}"] is None:
+                continue
+            pred = Table(f"predicted {at} the failure", "mean", "reaches half the realised",
+                         title=f"{fails['steps']} failure steps (a failure once per window "
+                         f"holding it); realised {head} {fails[f'realised_{head}']:.2f}")
+            for name, p in fails[f"predicted_{head}"].items():
+                pred.add_row(name.replace("_", " "), f"{p['mean']:.2f}",
+                             f"{100 * p['caught']:.1f} %")
+            out.print(pred)
     if not report["trained_on_this_dataset"]:
         out.print("[yellow]note: the checkpoint was trained on another dataset[/yellow]")
     if out_dir is not None:
@@ -399,7 +413,8 @@ def train(
     dataset: Annotated[Path, typer.Option(help="dataset folder")],
     out_dir: Annotated[Path, typer.Option("--out", help="checkpoint folder")],
     seed: Annotated[int, typer.Option(help="training seed")] = 0,
-    recipe: Annotated[str, typer.Option(help="cpu (fast, default) or paper")] = "cpu",
+    recipe: Annotated[str, typer.Option(
+        help="cpu (fast, default), nocrash (cpu with the paper's NoCrash IQL) or paper")] = "cpu",
     updates: Annotated[int | None, typer.Option(help="override the recipe's updates")] = None,
     bf16: Annotated[bool | None, typer.Option(help="override the recipe's bf16 autocast")]
     = None,

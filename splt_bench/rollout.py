@@ -175,6 +175,13 @@ def route_completion(progress_m: float, route_length_m: float, goal_reached: boo
     return float(min(100.0, max(0.0, 100.0 * progress_m / route_length_m)))
 
 
+def episodes_at_once(spec: TaskSpec, batch_size: int) -> int:
+    """How many episodes :func:`run_episodes` runs at once for ``batch_size``: the task's vec
+    bounds it where it runs each episode in a worker process (``max_envs``)."""
+    cap = max_envs(spec)
+    return min(batch_size, cap) if cap else batch_size
+
+
 def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
                  options: Sequence[dict[str, Any] | None] | None = None, *,
                  batch_size: int = 1024, record: bool = False,
@@ -195,8 +202,7 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
         raise ValueError(f"batch_size = {batch_size} should be at least 1")
     options = list(options) if options is not None else [None] * len(seeds)
     film = set(film)
-    cap = max_envs(spec)
-    batch_size = min(batch_size, cap) if cap else batch_size
+    batch_size = episodes_at_once(spec, batch_size)
     records: dict[int, EpisodeRecord] = {}
     todo = list(range(len(seeds)))
     while todo:

@@ -209,3 +209,26 @@ def test_inspect_reports_latents_and_the_world_decoder(saved_checkpoint, small_d
     assert latent_report(dead)[0]["kl_bits"] > 0.9
     split = torch.cat([dead[:25], -dead[25:]])                       # half one way, half other
     assert latent_report(split)[0]["information_bits"] == pytest.approx(0.998, abs=0.01)
+
+
+def test_inspect_reads_the_world_decoder_at_the_datas_failures(saved_checkpoint, small_dataset):
+    from splt_bench.data import load
+    from splt_bench.harness.health import failure_report, failure_steps
+    from splt_bench.models import checkpoint
+
+    model, _, _ = checkpoint.load(saved_checkpoint)
+    windows = load(small_dataset).windows(model.cfg.window, model.cfg.gamma)
+    where = failure_steps(windows)
+    assert where.any(), "the toy data has crashes"
+    # a failure is a terminal step with a penalty; a step past the episode's end is none
+    assert (windows["terminals"][where] > 0).all() and (windows["rewards"][where] < 0).all()
+    report = failure_report(model.eval(), windows)
+    assert report["steps"] == int(where.sum())
+    assert report["realised_reward"] == pytest.approx(float(windows["rewards"][where].mean()))
+    assert report["realised_value"] is not None
+    p = report["predicted_reward"]
+    assert p["min_over_latents"]["mean"] <= p["mean_over_latents"]["mean"] <= \
+        p["max_over_latents"]["mean"]
+    assert all(0.0 <= v["caught"] <= 1.0 for v in p.values())
+    calm = {k: v[~where.any(1)] for k, v in windows.items()}
+    assert failure_report(model, calm) is None

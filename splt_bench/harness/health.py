@@ -16,6 +16,13 @@ predicted one-step return r_t + gamma V_t across world latents for the same cont
 min over world latents, averaged over the windows' steps, in return units and as a share of
 the data's value spread (the 5-95 % range of V). This is what lets max-min and max planners
 differ; near 0, they cannot.
+
+Failures (``failures``): on every window that holds one of the data's failure steps (a terminal
+step with a negative reward: a crash), the world decoder's predicted reward at that step under
+the encoder's own latent and the mean / min / max over world latents, against the realised
+penalty. If even the own latent's prediction misses the penalty, the reward head averages the
+rare failures away; if the own latent predicts it but the min over latents does not, no world
+latent the planner enumerates stands for the failure.
 """
 
 from __future__ import annotations
@@ -52,6 +59,29 @@ def latent_report(logits: torch.Tensor) -> list[dict[str, Any]]:
              "information_bits": max(0.0, float(info[j]))} for j in range(p.shape[1])]
 
 
+def _batch_inputs(model, b: dict[str, torch.Tensor]):
+    """Normalised tokens of the world decoder (B, 2K, E), its targets and the encoder's logits."""
+    nm, mask = model.norm, b["mask"]
+    obs = nm.norm("obs", b["observations"]) * mask[..., None]
+    act = nm.norm("act", b["actions"]) * mask[..., None]
+    target = {"delta": nm.norm("delta", b["next_observations"] - b["observations"]),
+              "reward": nm.norm("reward", b["rewards"].unsqueeze(-1)),
+              "value": nm.norm("value", b["values"].unsqueeze(-1))}
+    return obs, act, target
+
+
+def _world_outputs(model, obs: torch.Tensor, act: torch.Tensor, world_logits: torch.Tensor
+                   ) -> list[dict[str, torch.Tensor]]:
+    """The world decoder's heads at every action token (B, K, .), once per world latent
+    (enumerated order) and last under the encoder's own latent (its posterior mode)."""
+    cfg, dec = model.cfg, model.world_decoder
+    emb_all = dec.latent(enumerate_latents(cfg.n_w, cfg.c))                   # (C_w, E)
+    own = torch.nn.functional.one_hot(world_logits.argmax(-1), cfg.c).float()
+    tokens = dec.tokens.interleave(obs, act)
+    z = [emb_all[k].expand(len(obs), -1) for k in range(len(emb_all))] + [dec.latent(own)]
+    return [dec.read(dec.hidden(tokens, 0, e)[:, 1::2]) for e in z]
+
+
 @torch.inference_mode()
 def inspect_splt(model, windows: dict[str, np.ndarray]) -> dict[str, Any]:
     cfg, nm = model.cfg, model.norm
@@ -60,39 +90,25 @@ def inspect_splt(model, windows: dict[str, np.ndarray]) -> dict[str, Any]:
     own_err = {h: 0.0 for h in heads}
     any_err = {h: 0.0 for h in heads}
     spread_sum, tokens = 0.0, 0.0
-    z_all = enumerate_latents(cfg.n_w, cfg.c)                          # (C_w, n_w, c)
-    emb_all = model.world_decoder.latent(z_all)                        # (C_w, E)
     n = len(windows["mask"])
     for start in range(0, n, BATCH):
         b = {k: torch.as_tensor(v[start:start + BATCH]) for k, v in windows.items()}
         mask = b["mask"]
-        obs = nm.norm("obs", b["observations"]) * mask[..., None]
-        act = nm.norm("act", b["actions"]) * mask[..., None]
-        target = {"delta": nm.norm("delta", b["next_observations"] - b["observations"]),
-                  "reward": nm.norm("reward", b["rewards"].unsqueeze(-1)),
-                  "value": nm.norm("value", b["values"].unsqueeze(-1))}
+        obs, act, target = _batch_inputs(model, b)
         lw = model.world_encoder(obs, act, mask)
         all_logits["world"].append(lw)
         all_logits["policy"].append(model.policy_encoder(obs, act, mask))
-        tokens_w = model.world_decoder.tokens.interleave(obs, act)
         m = mask[..., None]
-        count = float(mask.sum())
-        tokens += count
-        own = torch.nn.functional.one_hot(lw.argmax(-1), cfg.c).float()
-        preds = []
-        for k in range(len(z_all) + 1):          # k < C_w: every world latent; last: its own
-            z_emb = (emb_all[k].expand(len(mask), -1) if k < len(z_all)
-                     else model.world_decoder.latent(own))
-            out = model.world_decoder.read(model.world_decoder.hidden(tokens_w, 0, z_emb)[:, 1::2])
-            errors = {h: float((((out[h] - target[h]) ** 2).mean(-1, keepdim=True) * m).sum())
-                      for h in heads}
-            bucket = own_err if k == len(z_all) else any_err
-            for h in heads:
-                bucket[h] += errors[h] / (1 if k == len(z_all) else len(z_all))
-            if k < len(z_all):
-                preds.append(nm.denorm("reward", out["reward"])[..., 0]
-                             + cfg.gamma * nm.denorm("value", out["value"])[..., 0])
-        returns = torch.stack(preds)                                   # (C_w, B, K)
+        tokens += float(mask.sum())
+        *every, own = _world_outputs(model, obs, act, lw)
+        for bucket, outs in ((any_err, every), (own_err, [own])):
+            for out in outs:
+                for h in heads:
+                    err = float((((out[h] - target[h]) ** 2).mean(-1, keepdim=True) * m).sum())
+                    bucket[h] += err / len(outs)
+        returns = torch.stack([nm.denorm("reward", out["reward"])[..., 0]
+                               + cfg.gamma * nm.denorm("value", out["value"])[..., 0]
+                               for out in every])                      # (C_w, B, K)
         spread_sum += float(((returns.max(0).values - returns.min(0).values) * mask).sum())
     values = windows["values"][windows["mask"] > 0]
     lo, hi = np.percentile(values, [5, 95]) if len(values) else (0.0, 0.0)
@@ -108,6 +124,55 @@ def inspect_splt(model, windows: dict[str, np.ndarray]) -> dict[str, Any]:
     }
 
 
+def failure_steps(windows: dict[str, np.ndarray]) -> np.ndarray:
+    """(W, K) bool: the windows' failure steps, terminal steps with a negative reward (a crash,
+    or another event that ends the episode with a penalty)."""
+    return (windows["terminals"] > 0) & (windows["rewards"] < 0) & (windows["mask"] > 0)
+
+
+@torch.inference_mode()
+def failure_report(model, windows: dict[str, np.ndarray]) -> dict[str, Any] | None:
+    """Does the world decoder predict the penalty of the data's failures? At each failure step
+    (see :func:`failure_steps`; a failure counts once per window that holds it), the predicted
+    reward r_t, and one step earlier the predicted value V_{t-1} (the return of s_t, which
+    holds the penalty): under the encoder's own latent (which has seen the failure) and the
+    mean, min and max over every world latent, against the realised figures. ``caught`` is the
+    share of steps where the prediction reaches at least half the realised penalty (value:
+    at least half of the realised V_{t-1}). None when the windows hold no failure step."""
+    nm = model.norm
+    where = failure_steps(windows)
+    rows = np.flatnonzero(where.any(1))
+    if not len(rows):
+        return None
+    before = np.zeros_like(where)
+    before[:, :-1] = where[:, 1:]                  # the step before a failure, in the window
+    got: dict[str, dict[str, list[np.ndarray]]] = {"reward": {}, "value": {}}
+    for start in range(0, len(rows), BATCH):
+        pick = rows[start:start + BATCH]
+        b = {k: torch.as_tensor(v[pick]) for k, v in windows.items()}
+        obs, act, _ = _batch_inputs(model, b)
+        *every, own = _world_outputs(model, obs, act, model.world_encoder(obs, act, b["mask"]))
+        for head, at, realised in (("reward", where, b["rewards"]),
+                                   ("value", before, b["values"])):
+            at = torch.as_tensor(at[pick])
+            pred = torch.stack([nm.denorm(head, o[head])[..., 0] for o in every])  # (C_w,B,K)
+            mine = nm.denorm(head, own[head])[..., 0]
+            for name, x in (("realised", realised), ("own_latent", mine),
+                            ("mean_over_latents", pred.mean(0)),
+                            ("min_over_latents", pred.min(0).values),
+                            ("max_over_latents", pred.max(0).values)):
+                got[head].setdefault(name, []).append(x[at].numpy())
+    report: dict[str, Any] = {"steps": int(where[rows].sum())}
+    for head, parts in got.items():
+        v = {k: np.concatenate(x).astype(np.float64) for k, x in parts.items()}
+        realised = v.pop("realised")
+        report[f"realised_{head}"] = float(realised.mean()) if len(realised) else None
+        report[f"predicted_{head}"] = {
+            name: {"mean": float(pred.mean()), "caught": float((pred <= realised / 2).mean())}
+            for name, pred in v.items()} if len(realised) else None
+    return report
+
+
 def inspect_checkpoint(folder: Path, dataset: Path, windows: int = DEFAULT_WINDOWS
                        ) -> dict[str, Any]:
     model, config, meta = checkpoint.load(folder)
@@ -121,9 +186,12 @@ def inspect_checkpoint(folder: Path, dataset: Path, windows: int = DEFAULT_WINDO
                                                     min(windows, len(every["mask"])),
                                                     replace=False))
     report = inspect_splt(model.eval(), {k: v[pick] for k, v in every.items()})
+    # every window with a failure step in it, up to the same number (failures are rare)
+    failing = np.flatnonzero(failure_steps(every).any(1))[:windows]
+    failures = failure_report(model, {k: v[failing] for k, v in every.items()})
     return {"checkpoint": str(folder), "dataset": {"id": ds.dataset_id,
                                                    "manifest_sha256": ds.sha256},
-            "trained_on_this_dataset": trained == ds.sha256, **report}
+            "trained_on_this_dataset": trained == ds.sha256, **report, "failures": failures}
 
 
 def plot(report: dict[str, Any]) -> bytes:
@@ -132,7 +200,8 @@ def plot(report: dict[str, Any]) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    fails = report.get("failures")
+    fig, axes = plt.subplots(1, 4 if fails else 3, figsize=(18 if fails else 14, 4))
     names, info, kl = [], [], []
     for side in ("world", "policy"):
         for lat in report[f"{side}_latents"]:
@@ -157,6 +226,19 @@ def plot(report: dict[str, Any]) -> bytes:
     axes[2].bar([0, 1], [rs["mean"], rs["value_range_5_95"]], color=["#c44e52", "#8c8c8c"])
     axes[2].set_xticks([0, 1], ["spread across\nworld latents", "data's V range\n(5-95 %)"])
     axes[2].set(title="predicted one-step return r + γV")
+    if fails:
+        groups = [(h, fails[f"realised_{h}"], fails[f"predicted_{h}"])
+                  for h in ("reward", "value") if fails[f"predicted_{h}"]]
+        x = np.arange(len(groups))
+        for i, (label, key) in enumerate((("realised", None), ("own latent", "own_latent"),
+                                          ("min over latents", "min_over_latents"))):
+            axes[3].bar(x + (i - 1) * 0.27, [r if key is None else p[key]["mean"]
+                                            for _, r, p in groups], 0.27, label=label)
+        axes[3].set_xticks(x, ["r_t at failure" if h == "reward" else "V_t-1 before it"
+                               for h, _, _ in groups])
+        axes[3].axhline(0, color="k", lw=0.5)
+        axes[3].set(title=f"at the data's failures ({fails['steps']} steps)")
+        axes[3].legend(fontsize=8)
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100, metadata={"Software": None})

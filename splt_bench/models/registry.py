@@ -13,6 +13,12 @@ Recipes:
   IQL: AdamW 3e-4 for the same number of updates.
 * ``cpu`` (default): tuned to reach the paper's toy results in minutes on 2 cores: a narrower,
   shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16.
+* ``nocrash``: the ``cpu`` recipe with the paper's NoCrash settings where they differ: IQL with
+  2 hidden layers of 256 and inverse temperature 3 (``temperature = 1/3``). The sequence models
+  keep the ``cpu`` budget for now: BC's learning curve on the NoCrash v2 tuning seeds was still
+  rising at 3,000 updates, and a longer curve decides (``leaderboard/curves/README.md``). The v2
+  specs are frozen (their sha256 is in the published dataset's manifest), so this recipe cannot
+  live in their ``[recipes]`` table.
 """
 
 from __future__ import annotations
@@ -41,7 +47,8 @@ class ModelKind:
 
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
 _CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
-_SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU)}
+_SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
+_IQL_CPU = TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))
 _POLICY_AGENT = "splt_bench.agents.policy:from_checkpoint"
 
 KINDS: dict[str, ModelKind] = {
@@ -54,12 +61,12 @@ KINDS: dict[str, ModelKind] = {
     "tt": ModelKind("splt_bench.models.tt:TT", "splt_bench.models.tt:TTConfig",
                     "splt_bench.agents.tt_beam:from_checkpoint",
                     {"paper": ({}, TrainConfig(lr=6e-4, warmup=1000, schedule="cosine")),
-                     "cpu": (_SMALL, _CPU)}),
+                     "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}),
     "iql": ModelKind("splt_bench.models.iql:IQL", "splt_bench.models.iql:IQLConfig",
                      _POLICY_AGENT,
                      {"paper": ({}, TrainConfig(lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))),
-                      "cpu": ({}, TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0,
-                                              betas=(0.9, 0.999)))}),
+                      "cpu": ({}, _IQL_CPU),
+                      "nocrash": ({"hidden": 256, "layers": 2, "temperature": 1 / 3}, _IQL_CPU)}),
 }
 
 

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from splt_bench.core.agents import BatchAction
-from splt_bench.oracles.presets import PresetAutopilot
+from splt_bench.oracles.presets import Families, PresetAutopilot
 from splt_bench.tasks.highway.env import LANE_WIDTH_M
 from splt_bench.tasks.highway.observation import EGO_FEATURES, LANES, SECTORS
 from splt_bench.tasks.spec import TaskSpec
@@ -214,21 +214,8 @@ class PrivilegedAutopilot(AutopilotPolicy):
         return BatchAction(np.clip(action, -1.0, 1.0).astype(np.float32))
 
 
-def family(spec: TaskSpec) -> type[AutopilotPolicy]:
-    """The task's autopilot: privileged where the spec says so (``autopilot = "privileged"``)."""
-    return PrivilegedAutopilot if spec.params.get("autopilot") == "privileged" \
-        else AutopilotPolicy
-
-
-def autopilot(spec: TaskSpec, **params) -> AutopilotPolicy:
-    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
-    return family(spec)(spec, **params)
-
-
-def dataset_policy(spec: TaskSpec, recipe, oracle_rngs, noise_rngs):
-    """The data recipe's autopilots (see :meth:`PresetAutopilot.dataset_policy`)."""
-    return family(spec).dataset_policy(spec, recipe, oracle_rngs, noise_rngs)
-
+FAMILIES = Families({None: AutopilotPolicy, "privileged": PrivilegedAutopilot})
+family, autopilot, dataset_policy = FAMILIES.family, FAMILIES.autopilot, FAMILIES.dataset_policy
 
 rule = RulePolicy          # the built-in ``rule[:speed=..][:headway_s=..]`` baseline
 # The controller the DT(e) target refers to (the best preset of the data, see the task card);

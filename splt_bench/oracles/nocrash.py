@@ -23,8 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from splt_bench.core.agents import BatchAction
-from splt_bench.core.errors import SpecError
-from splt_bench.oracles.presets import PresetAutopilot
+from splt_bench.oracles.presets import Families, PresetAutopilot
 from splt_bench.tasks.spec import TaskSpec
 
 #                    cautious, aggressive
@@ -100,26 +99,8 @@ class StopLineAutopilot(AutopilotPolicy):
         return np.where((light < self.range) & stoppable, np.minimum(target, stop_speed), target)
 
 
-FAMILIES = {None: AutopilotPolicy, "stop-line": StopLineAutopilot}
-
-
-def family(spec: TaskSpec) -> type[AutopilotPolicy]:
-    """The task's autopilot family (the spec's ``autopilot`` parameter; none is v1's)."""
-    name = spec.params.get("autopilot")
-    if name not in FAMILIES:
-        raise SpecError(f"{spec.id}: params.autopilot = {name!r} is not one of "
-                        f"{', '.join(repr(k) for k in FAMILIES if k)}")
-    return FAMILIES[name]
-
-
-def autopilot(spec: TaskSpec, **params) -> AutopilotPolicy:
-    """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
-    return family(spec)(spec, **params)
-
-
-def dataset_policy(spec: TaskSpec, recipe, oracle_rngs, noise_rngs):
-    """The data recipe's autopilots (see :meth:`PresetAutopilot.dataset_policy`)."""
-    return family(spec).dataset_policy(spec, recipe, oracle_rngs, noise_rngs)
+FAMILIES = Families({None: AutopilotPolicy, "stop-line": StopLineAutopilot})
+family, autopilot, dataset_policy = FAMILIES.family, FAMILIES.autopilot, FAMILIES.dataset_policy
 
 # The controller the DT(e) target refers to (the best preset of the data, see the task card).
 EXPERT = {"aggressiveness": 0.5}

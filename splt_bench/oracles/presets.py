@@ -13,6 +13,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from splt_bench.core.errors import SpecError
 from splt_bench.core.seeding import Stream, stream
 from splt_bench.tasks.spec import DatasetRecipe, TaskSpec
 
@@ -74,3 +75,30 @@ class PresetAutopilot:
     def action_noise(self, dims: int) -> np.ndarray:
         """This step's Gaussian noise, one row per episode (from its own stream)."""
         return self.noise * np.stack([r.standard_normal(dims) for r in self.rngs])
+
+
+class Families:
+    """A simulator's autopilot families, chosen by the spec's ``autopilot`` parameter (``None``:
+    the key is absent, the v1 family). Its bound methods are the oracle module's ``family``,
+    ``autopilot`` (the built-in agent) and ``dataset_policy`` (the data recipe's autopilots)."""
+
+    def __init__(self, families: dict[str | None, type[PresetAutopilot]]) -> None:
+        self.families = families
+
+    def family(self, spec: TaskSpec) -> type[PresetAutopilot]:
+        name = spec.params.get("autopilot")
+        if name not in self.families:
+            raise SpecError(f"{spec.id}: params.autopilot = {name!r} is not one of "
+                            f"{', '.join(repr(k) for k in self.families if k)}")
+        return self.families[name]
+
+    def autopilot(self, spec: TaskSpec, **params: Any) -> PresetAutopilot:
+        """The built-in ``autopilot[:aggressiveness=..][:noise=..]`` agent (default 0.5)."""
+        return self.family(spec)(spec, **params)
+
+    def dataset_policy(self, spec: TaskSpec, recipe: DatasetRecipe,
+                       oracle_rngs: Sequence[np.random.Generator],
+                       noise_rngs: Sequence[np.random.Generator]
+                       ) -> tuple[PresetAutopilot, list[dict[str, Any]]]:
+        """The data recipe's autopilots (see :meth:`PresetAutopilot.dataset_policy`)."""
+        return self.family(spec).dataset_policy(spec, recipe, oracle_rngs, noise_rngs)
