@@ -414,7 +414,8 @@ def train(
     out_dir: Annotated[Path, typer.Option("--out", help="checkpoint folder")],
     seed: Annotated[int, typer.Option(help="training seed")] = 0,
     recipe: Annotated[str, typer.Option(
-        help="cpu (fast, default), nocrash (cpu with the paper's NoCrash IQL) or paper")] = "cpu",
+        help="cpu (fast, default), nocrash (cpu with BC at 9,000 updates and the paper's "
+             "NoCrash IQL) or paper")] = "cpu",
     updates: Annotated[int | None, typer.Option(help="override the recipe's updates")] = None,
     bf16: Annotated[bool | None, typer.Option(help="override the recipe's bf16 autocast")]
     = None,

@@ -8,6 +8,7 @@ import pytest
 import torch
 
 from splt_bench.agents.checkpoint import checkpoint_agent
+from splt_bench.core.errors import SpltBenchError
 from splt_bench.data import load
 from splt_bench.data.reference import write
 from splt_bench.models import checkpoint, registry
@@ -110,3 +111,16 @@ def test_learning_curve_scores_tuning_seeds_and_leaves_the_weights_alone(small_d
     from splt_bench.tasks.registry import get_spec
     assert all(s in get_spec(saved["task"]).seeds["tune"] for s in saved["seeds"])
     assert (curved / "curve.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_the_nocrash_recipe_trains_the_papers_nocrash_iql(small_dataset, tmp_path):
+    import json
+
+    from splt_bench.models.recipes import fit
+
+    fit("iql", small_dataset, 0, tmp_path / "iql", recipe="nocrash", updates=2, progress=False)
+    model = json.loads((tmp_path / "iql" / "config.json").read_text())["model"]
+    assert (model["hidden"], model["layers"]) == (256, 2)
+    assert model["temperature"] == pytest.approx(1 / 3)       # inverse temperature 3
+    with pytest.raises(SpltBenchError, match="unknown recipe 'nocrsh'"):
+        fit("iql", small_dataset, 0, tmp_path / "bad", recipe="nocrsh", progress=False)

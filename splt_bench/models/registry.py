@@ -13,16 +13,19 @@ Recipes:
   IQL: AdamW 3e-4 for the same number of updates.
 * ``cpu`` (default): tuned to reach the paper's toy results in minutes on 2 cores: a narrower,
   shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16.
-* ``nocrash``: the ``cpu`` recipe with the paper's NoCrash settings where they differ: IQL with
-  2 hidden layers of 256 and inverse temperature 3 (``temperature = 1/3``). The sequence models
-  keep the ``cpu`` budget for now: BC's learning curve on the NoCrash v2 tuning seeds was still
-  rising at 3,000 updates, and a longer curve decides (``leaderboard/curves/README.md``). The v2
-  specs are frozen (their sha256 is in the published dataset's manifest), so this recipe cannot
-  live in their ``[recipes]`` table.
+* ``nocrash``: the ``cpu`` recipe with the NoCrash settings where they differ. BC trains for
+  9,000 updates: its learning curve on the NoCrash v2 tuning seeds was still rising at the end of
+  the 3,000-update ``cpu`` recipe (28 / 48 / 64 % success), and the 9,000-update run reached
+  84-88 % by 3,000 of its updates and stayed there (``leaderboard/curves/README.md``). IQL uses
+  the paper's NoCrash network and inverse temperature: 2 hidden layers of 256, ``temperature =
+  1/3``. The other kinds keep the ``cpu`` budget: no NoCrash v2 curve of theirs exists yet. The
+  v2 specs are frozen (their sha256 is in the published dataset's manifest), so this recipe
+  cannot live in their ``[recipes]`` table.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
@@ -48,6 +51,7 @@ class ModelKind:
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
 _CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
 _SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
+_NOCRASH_BC = dataclasses.replace(_CPU, updates=9000)
 _IQL_CPU = TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))
 _POLICY_AGENT = "splt_bench.agents.policy:from_checkpoint"
 
@@ -55,7 +59,7 @@ KINDS: dict[str, ModelKind] = {
     "splt": ModelKind("splt_bench.models.splt:SPLT", "splt_bench.models.splt:SPLTConfig",
                       "splt_bench.agents.splt_search:from_checkpoint", _SEQUENCE),
     "bc": ModelKind("splt_bench.models.bc:BC", "splt_bench.models.bc:BCConfig",
-                    _POLICY_AGENT, _SEQUENCE),
+                    _POLICY_AGENT, {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_BC)}),
     "dt": ModelKind("splt_bench.models.dt:DT", "splt_bench.models.dt:DTConfig",
                     "splt_bench.agents.policy:dt_from_checkpoint", _SEQUENCE),
     "tt": ModelKind("splt_bench.models.tt:TT", "splt_bench.models.tt:TTConfig",
