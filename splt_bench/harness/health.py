@@ -18,11 +18,11 @@ the data's value spread (the 5-95 % range of V). This is what lets max-min and m
 differ; near 0, they cannot.
 
 Failures (``failures``): on every window that holds one of the data's failure steps (a terminal
-step with a negative reward: a crash), the world decoder's predicted reward at that step under
-the encoder's own latent and the mean / min / max over world latents, against the realised
-penalty. If even the own latent's prediction misses the penalty, the reward head averages the
-rare failures away; if the own latent predicts it but the min over latents does not, no world
-latent the planner enumerates stands for the failure.
+step with a negative reward: a crash), the world decoder's predicted reward at that step and its
+predicted value one step earlier, under the encoder's own latent and the mean / min / max over
+world latents, against the realised figures. If even the own latent's prediction misses the
+penalty, the heads average the rare failures away; if the own latent predicts it but the min
+over latents does not, no world latent the planner enumerates stands for the failure.
 """
 
 from __future__ import annotations
@@ -60,7 +60,8 @@ def latent_report(logits: torch.Tensor) -> list[dict[str, Any]]:
 
 
 def _batch_inputs(model, b: dict[str, torch.Tensor]):
-    """Normalised tokens of the world decoder (B, 2K, E), its targets and the encoder's logits."""
+    """A batch's normalised, masked observations (B, K, obs) and actions (B, K, act), and the
+    world decoder's normalised targets per head."""
     nm, mask = model.norm, b["mask"]
     obs = nm.norm("obs", b["observations"]) * mask[..., None]
     act = nm.norm("act", b["actions"]) * mask[..., None]
