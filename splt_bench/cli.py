@@ -44,6 +44,7 @@ def _errors(fn):
 
 KEEPS = {
     "generate": "finished shards are kept; re-run the same command to resume",
+    "train_oracle": "the last 10,000-step state is kept; re-run the same command to resume",
     "train": "the last checkpoint is kept; re-run the same command to resume",
     "score": "the finished episodes are in the --out file with complete: false (no --out: "
              "nothing was written)",
@@ -101,6 +102,9 @@ def generate(
     reference: Annotated[bool, typer.Option(help="then record the expert return on the task's "
                                                  "tuning seeds (reference.json)")] = True,
     task_option: TaskOptions = None,
+    recipe: Annotated[str | None, typer.Option(help="a dataset recipe of the task's spec "
+                                                    "([datasets.NAME]); default: its [dataset]")]
+    = None,
 ) -> None:
     """Generate (or resume) a versioned dataset with the task's oracle recipe."""
     from splt_bench.data.generate import generate as run
@@ -112,10 +116,46 @@ def generate(
         raise SpltBenchError(f"--seed = {seed} should be in [0, 2**31)")
 
     manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress,
-                   parse_task_options(task_option))
+                   parse_task_options(task_option), recipe)
     _print_manifest(out_dir, manifest)
     if reference:
         _reference(out_dir)
+
+
+@app.command("train-oracle")
+@_errors
+def train_oracle(
+    task: Annotated[str, typer.Argument(help="a control task id, e.g. halfcheetah-v1")],
+    seed: Annotated[int, typer.Option(help="oracle run S (env seed: the spec's seeds.oracle "
+                                           "start + S)")] = 0,
+    steps: Annotated[int | None, typer.Option(help="environment steps; default: the spec's "
+                                                   "expert_steps")] = None,
+    out_dir: Annotated[Path | None, typer.Option("--out", help="run folder; default: "
+                                                 "runs/oracles/TASK/sac-sS")] = None,
+) -> None:
+    """Train a MuJoCo task's SAC oracle (stable-baselines3); resumes a killed run.
+
+    Writes the actor every 10,000 steps as safetensors (actor-STEPS.safetensors) and the
+    evaluation curve on the tuning seeds; the spec's medium_steps and expert_steps snapshots
+    are the oracles (commit them under splt_bench/reference_models/oracles/TASK/sac-sS/)."""
+    from splt_bench.oracles.sac import train_sac
+    from splt_bench.tasks.registry import get_spec
+
+    spec = get_spec(task)
+    if not spec.is_control or "oracle" not in spec.seeds:
+        raise SpltBenchError(f"train-oracle trains the SAC oracles of control tasks; {task} is "
+                             "not one")
+    oracle_seeds = spec.seeds["oracle"]
+    if not 0 <= seed < len(oracle_seeds):
+        raise SpltBenchError(f"--seed = {seed} should be in [0, {len(oracle_seeds)})")
+    steps = steps or int(spec.params["expert_steps"])
+    _positive("--steps", steps)
+    out_dir = out_dir or Path("runs") / "oracles" / task / f"sac-s{seed}"
+    curve = train_sac(spec.params["gym_env"], oracle_seeds.start + seed, steps, out_dir,
+                      eval_seed=spec.seeds["tune"].start, resume=True,
+                      log=lambda m: err.print(m, highlight=False))
+    out.print(f"{task} oracle run {seed}: {curve[-1]['steps']} steps, evaluation return "
+              f"{curve[-1]['eval_return']:.1f} ({out_dir})", highlight=False)
 
 
 def _reference(path: Path) -> None:
@@ -354,20 +394,26 @@ def rescore(
 
 
 def print_summary(results: dict) -> None:
-    from splt_bench.harness.leaderboard import COLUMNS
+    from splt_bench.harness.leaderboard import COLUMNS, EXTRA_COLUMNS
 
     s = results["summary"]
+    control = "normalized_score" in s          # control tasks: their own metrics only
+    cols = [c for c in (*EXTRA_COLUMNS, *COLUMNS)
+            if c[0] in ("normalized_score", "return", "optimism_gap")] if control else COLUMNS
     table = Table(title=f"{results['agent']['label']} on {results['task']['id']} "
                   f"({s['episodes']} episodes)")
     table.add_column("metric")
     table.add_column("mean", justify="right")
     table.add_column("95% CI", justify="right")
-    for key, header, dec in COLUMNS:
+    for key, header, dec in cols:
         m = s[key]
         mean = "-" if m["mean"] is None else f"{m['mean']:.{dec}f}"
         ci = ("-" if m["ci95_low"] is None
               else f"[{m['ci95_low']:.{dec}f}, {m['ci95_high']:.{dec}f}]")
         table.add_row(header, mean, ci)
+    if control:
+        length = s["length"]
+        table.add_row("Length", f"{length['mean']:.0f}", "-")
     out.print(table)
     failures = s["failures"]
     if failures["count"]:

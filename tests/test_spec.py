@@ -69,9 +69,9 @@ n_w = 1
 
 
 def test_v1_specs_declare_features_and_model_defaults_beside_them():
-    for spec in list_tasks():           # later versions carry them in the spec itself
+    for spec in list_tasks():           # later versions and newer tasks carry them inline
         assert len(spec.features) == spec.obs_dim
-        assert spec.declared_inline == (spec.version > 1)
+        assert spec.declared_inline == (spec.version > 1 or spec.is_control)
     toy = get_spec("brake-or-go-v1")
     assert [f.name for f in toy.features] == ["ego_x", "ego_v", "lead_x", "lead_v"]
     assert toy.feature("lead_v") == 3 and toy.model_defaults["splt"]["history"] == 5

@@ -109,4 +109,31 @@ def card(spec: TaskSpec, manifest: dict[str, Any], columns: list[str],
               f"- `truncated`: {spec.episode_end.get('truncated', '-')}", "",
               "## Episodes (`episodes.parquet`)", ""]
     lines += _table([(n, *EPISODE_COLUMNS.get(n, ("", ""))) for n in episode_columns])
+    lines += _reference_lines(spec, m.get("reference"))
     return "\n".join(lines) + "\n"
+
+
+def _reference_lines(spec: TaskSpec, ref: dict[str, Any] | None) -> list[str]:
+    """The card's reference returns: the expert's, and on control tasks the suite's random
+    policy's and D4RL's, each with its normalised score."""
+    if not ref:
+        return []
+    lines = ["", "## Reference returns", "",
+             f"Measured on tuning seeds {ref['seeds'][0]}-{ref['seeds'][1] - 1} (never on "
+             "evaluation seeds).", ""]
+    low, high = spec.params.get("ref_min_score"), spec.params.get("ref_max_score")
+
+    def norm(r: float) -> str:
+        return "" if low is None or high is None else f"{100 * (r - low) / (high - low):.1f}"
+
+    rows = [(f"expert ({ref['expert']})", f"{ref['expert_return']:.1f}",
+             norm(ref["expert_return"]))]
+    if "random_return" in ref:
+        rows.append(("random (uniform actions)", f"{ref['random_return']:.1f}",
+                     norm(ref["random_return"])))
+    if low is not None and high is not None:
+        rows += [("D4RL random (ref_min_score)", f"{low:g}", "0.0"),
+                 ("D4RL expert (ref_max_score)", f"{high:g}", "100.0")]
+    lines += ["| policy | return | normalised score |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+    return lines

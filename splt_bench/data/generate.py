@@ -41,9 +41,11 @@ class GenerateConfig:
     seed: int
     episodes_per_shard: int
     task_options: tuple[tuple[str, float], ...] = ()   # the dial, where not at its default
+    recipe: str = ""       # a [datasets.<name>] recipe of the spec; "": its default [dataset]
 
     def spec(self) -> TaskSpec:
-        return get_spec(self.task_id).with_options(dict(self.task_options))
+        spec = get_spec(self.task_id).with_options(dict(self.task_options))
+        return spec.with_recipe(self.recipe or None)
 
     def identity(self) -> dict[str, Any]:
         """Everything that determines the bytes (worker count and progress bars do not). Task
@@ -53,6 +55,11 @@ class GenerateConfig:
         fields["task_options"] = dict(self.task_options)
         if not self.task_options:
             del fields["task_options"]
+        if not self.recipe:
+            del fields["recipe"]
+        weights = getattr(oracle_of(spec), "identity", None)
+        if weights is not None:           # oracles with weight files: their sha256
+            fields["oracle_weights"] = weights(spec)
         return {**fields, "task_sha256": spec.sha256, "format_version":
                 schema.FORMAT_VERSION, "generator_version": GENERATOR_VERSION,
                 "recipe": {"name": spec.dataset.name, "version": spec.dataset.version,
@@ -60,9 +67,9 @@ class GenerateConfig:
 
 
 
-def dataset_id(task_id: str) -> str:
-    recipe = get_spec(task_id).dataset
-    return f"{task_id}/{recipe.name}-v{recipe.version}"
+def dataset_id(spec: TaskSpec) -> str:
+    """``<task>/<recipe>-v<version>`` of the spec's (selected) dataset recipe."""
+    return f"{spec.id}/{spec.dataset.name}-v{spec.dataset.version}"
 
 
 def episode_reset_seed(task_id: str, reset_word: int) -> int:
@@ -128,7 +135,7 @@ def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[Ep
                  params: list[dict[str, Any]]) -> dict[str, Any]:
     spec = config.spec()
     first_id = index * config.episodes_per_shard
-    meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec.id),
+    meta = {"format_version": schema.FORMAT_VERSION, "dataset_id": dataset_id(spec),
             "shard": index, "base_seed": config.seed, "generator_version": GENERATOR_VERSION,
             "task_spec_sha256": spec.sha256}
     fields = None
@@ -193,16 +200,20 @@ def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, An
 
 def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
              episodes_per_shard: int | None = None, progress: bool = True,
-             task_options: dict[str, float] | None = None) -> dict[str, Any]:
-    """Generate (or resume, or verify) a dataset; returns its manifest."""
+             task_options: dict[str, float] | None = None, recipe: str | None = None
+             ) -> dict[str, Any]:
+    """Generate (or resume, or verify) a dataset; returns its manifest. ``recipe`` names one
+    of the spec's ``[datasets.<name>]`` recipes (default: its ``[dataset]``)."""
     from splt_bench.data.reader import load
 
     spec = get_spec(task_id).with_options(task_options)
+    recipe = "" if recipe in (None, spec.dataset.name) else recipe
+    spec = spec.with_recipe(recipe or None)
     if steps < 1:
         raise DatasetError(f"--steps = {steps} should be >= 1")
     config = GenerateConfig(task_id, steps, seed,
                             episodes_per_shard or spec.dataset.episodes_per_shard,
-                            tuple(sorted(spec.options.items())))
+                            tuple(sorted(spec.options.items())), recipe)
     identity = config.identity()
     out = Path(out)
     if (out / schema.MANIFEST).exists():
@@ -264,7 +275,7 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
     atomic_write(out / schema.EPISODES, lambda tmp: schema.write_table(episodes, tmp))
     manifest = {
         "format_version": schema.FORMAT_VERSION,
-        "dataset_id": dataset_id(spec.id),
+        "dataset_id": dataset_id(spec),
         "dataset_name": spec.dataset.name,
         "dataset_version": spec.dataset.version,
         "task": {"id": spec.id, "version": spec.version, "sha256": spec.sha256,
@@ -277,7 +288,8 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
         "episode_seeds": [row["seed"] for row in rows],
         "libraries": library_versions(),
         "command": " ".join(["splt-bench", "generate", spec.id, "--steps", str(config.steps),
-                             "--seed", str(config.seed), *(
+                             "--seed", str(config.seed),
+                             *(["--recipe", config.recipe] if config.recipe else []), *(
                                  f"--task-option {k}={v:g}" for k, v in config.task_options)]),
     }
     if spec.declared_inline:            # new task versions: the manifest carries them

@@ -70,7 +70,10 @@ class LearningCurve:
         results = score(self.spec.id, loaded, len(self.seeds), split="tune", progress=False,
                         batch_size=self.batch_size)
         s = results["summary"]
-        point = {"updates": updates, **{k: s[k]["mean"] for k in CURVE_METRICS},
+        point = {"updates": updates, "length": s["length"]["mean"],
+                 **{k: s[k]["mean"] for k in CURVE_METRICS},
+                 **({"normalized_score": s["normalized_score"]["mean"]}
+                    if "normalized_score" in s else {}),
                  "success_ci95": [s["success_rate"]["ci95_low"], s["success_rate"]["ci95_high"]],
                  "eval_wall_s": round(time.perf_counter() - started, 1)}
         self.points = [p for p in self.points if p.get("updates", 0) < updates] + [point]
@@ -92,14 +95,18 @@ def plot(curves: list[dict[str, Any]], labels: list[str] | None = None) -> bytes
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    keys = [("return", "return"), ("success_rate", "success %"),
-            ("driving_score", "driving score")]
+    control = all("normalized_score" in p for c in curves for p in c["points"])
+    keys = [("return", "return"), ("normalized_score", "normalised score"), ("length",
+            "episode length")] if control else [("return", "return"),
+                                                 ("success_rate", "success %"),
+                                                 ("driving_score", "driving score")]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for k, curve in enumerate(curves):
         label = labels[k] if labels else f"{curve['kind']} on {curve['task']}"
         x = [p["updates"] for p in curve["points"]]
         for ax, (key, _) in zip(axes, keys, strict=True):
-            ax.plot(x, [p[key] for p in curve["points"]], "o-", ms=3, label=label)
+            ax.plot(x, [p.get(key, float("nan")) for p in curve["points"]], "o-", ms=3,
+                    label=label)
     for ax, (_, title) in zip(axes, keys, strict=True):
         ax.set(title=f"{title} on tuning seeds", xlabel="updates")
     axes[0].legend(fontsize=7)

@@ -52,6 +52,8 @@ COLUMNS = (  # (summary key, header, decimals)
 )
 EXTRA_COLUMNS = (  # shown for the tasks whose board.toml entry lists them in extra_columns
     ("ego_collisions_per_km", "Ego-caused coll./km", 2),
+    ("normalized_score", "Normalised score", 1),
+    ("length", "Length", 0),
 )
 DEFINITIONS = {
     "return": "sum of the task's rewards per episode; an agent failure also pays the task's "
@@ -67,6 +69,9 @@ DEFINITIONS = {
                              "the step; an agent failure counts as one) over all km driven",
     "infractions_per_km": "all infractions (red light, lane departure, speeding, ...) over all "
                           "km driven",
+    "normalized_score": "D4RL's normalised return, 100 (R - R_random) / (R_expert - R_random), "
+                        "with D4RL's reference returns (control tasks)",
+    "length": "steps per episode (control tasks: 1,000 unless it fell)",
     "optimism_gap": "mean over every decision of (the agent's predicted return - its realised "
                     "counterpart on the agent's declared terms: discount, horizon, bootstrap); "
                     "- for results scored before splt-2, which recorded no per-decision "
@@ -82,8 +87,23 @@ def board() -> dict[str, Any]:
         return tomllib.load(f)
 
 
+CONTROL_BOARD = {"headline": ["normalized_score", "return"], "columns": ["length", "optimism_gap"]}
+
+
 def task_board(task: str) -> dict[str, Any]:
-    return board().get("tasks", {}).get(task, {"headline": ["driving_score"]})
+    """A table's board.toml entry; tables without one get the driving headline, or on control
+    tasks (``<task>`` or ``<task>.<dataset>``) the control columns."""
+    from splt_bench.core.errors import UnknownTaskError
+    from splt_bench.tasks.registry import get_spec
+
+    entry = board().get("tasks", {}).get(task)
+    if entry is not None:
+        return entry
+    try:
+        control = get_spec(task.partition(".")[0]).is_control
+    except UnknownTaskError:
+        control = False
+    return dict(CONTROL_BOARD) if control else {"headline": ["driving_score"]}
 
 
 def paper_value(task: str, label: str, key: str) -> tuple[str, str] | None:
@@ -160,14 +180,19 @@ def collect(paths: list[Path]) -> list[Path]:
 
 
 def headline(task: str) -> list[str]:
-    known = {c[0] for c in COLUMNS}
+    known = {c[0] for c in (*COLUMNS, *EXTRA_COLUMNS)}
     keys = [k for k in task_board(task).get("headline", []) if k in known]
     return keys or ["driving_score"]
 
 
 def columns(task: str) -> list[tuple[str, str, int]]:
-    """The task's columns, headline metrics first."""
+    """The task's columns, headline metrics first; a task whose board.toml entry lists
+    ``columns`` (control tasks: no driving metrics) shows only those."""
     first = headline(task)
+    if "columns" in task_board(task):
+        by_key = {c[0]: c for c in (*COLUMNS, *EXTRA_COLUMNS)}
+        keep = [k for k in task_board(task)["columns"] if k in by_key]
+        return [by_key[k] for k in first] + [by_key[k] for k in keep if k not in first]
     extra = [c for c in EXTRA_COLUMNS if c[0] in task_board(task).get("extra_columns", [])]
     cols = []
     for c in COLUMNS:                     # extras follow the collision rate they refine
@@ -176,8 +201,27 @@ def columns(task: str) -> list[tuple[str, str, int]]:
     return [by_key[k] for k in first] + [c for c in cols if c[0] not in first]
 
 
+_RECIPE = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v[0-9]+$")
+
+
+def table_name(results: dict[str, Any]) -> str:
+    """The table a results file belongs in: its task, or on control tasks (one table per
+    dataset, as D4RL's) ``<task>.<recipe>-v<version>`` of its dataset."""
+    from splt_bench.tasks.registry import get_spec
+
+    task = results["task"]["id"]
+    dataset = results["dataset"] or {}
+    if not get_spec(task).is_control or not dataset.get("id"):
+        return task
+    recipe = str(dataset["id"]).rpartition("/")[2]
+    if not _RECIPE.match(recipe):
+        raise ResultsError(f"field 'dataset.id' = {dataset['id']!r} should be <task>/<name>-vN")
+    return f"{task}.{recipe}"
+
+
 def build_rows(files: list[Path]) -> dict[str, list[Row]]:
-    """task id -> rows sorted by the task's headline metric (best first), then label."""
+    """table name (:func:`table_name`) -> rows sorted by the table's headline metric (best
+    first), then label."""
     groups: dict[str, dict[str, Row]] = defaultdict(dict)
     for path in files:
         results = load_results(path)
@@ -186,7 +230,10 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
                                "tables use evaluation seeds only")
         if not results["complete"]:
             raise ResultsError(f"{path}: an interrupted run (complete: false); score it again")
-        task = results["task"]["id"]          # checked against the registry by load_results
+        try:                                  # task checked against the registry by load_results
+            task = table_name(results)
+        except ResultsError as e:
+            raise ResultsError(f"{path}: {e}") from None
         key = group_key(results)
         options = "".join(f" @ {k}={v:g}" for k, v in sorted(results["task_options"].items()))
         row = groups[task].setdefault(key, Row(results["agent"]["label"] + options, key, []))
@@ -329,12 +376,13 @@ def plots(task: str, rows: list[Row]) -> dict[str, bytes]:
     import matplotlib.pyplot as plt
 
     labels = [_plot_label(row.label) for row in rows]
+    shown = [c[0] for c in columns(task)]
     plotted = [k for k in dict.fromkeys([*headline(task), "success_rate", "driving_score",
                                          "optimism_gap"])
-               if any(row.stats(k)["mean"] is not None for row in rows)][:4]
+               if k in shown and any(row.stats(k)["mean"] is not None for row in rows)][:4]
     fig, axes = plt.subplots(1, len(plotted), figsize=(4 * len(plotted), 0.5 * len(rows) + 2))
     for ax, key in zip(axes, plotted, strict=True):
-        header = next(h for k, h, _ in COLUMNS if k == key)
+        header = next(h for k, h, _ in (*COLUMNS, *EXTRA_COLUMNS) if k == key)
         means, lo, hi = error_bars([row.stats(key) for row in rows])
         y = np.arange(len(rows))
         ax.barh(y, means, xerr=[lo, hi], color="#4c72b0", capsize=3)
@@ -469,7 +517,9 @@ def publish(paths: list[Path], out: Path) -> dict[str, list[Row]]:
     tables = build_rows(collect([Path(p) for p in paths]))
     images = {}
     for task, rows in tables.items():
-        name = get_spec(task).id          # a registered id: never a path from file contents
+        spec_id, _, recipe = task.partition(".")
+        # a registered id (and a checked recipe name): never a path from file contents
+        name = get_spec(spec_id).id + (f".{recipe}" if _RECIPE.match(recipe) else "")
         atomic_write_bytes(out / "tables" / f"{name}.md", markdown(name, rows).encode())
         atomic_write_bytes(out / "tables" / f"{name}.csv", csv_text(name, rows).encode())
         images[name] = plots(name, rows)

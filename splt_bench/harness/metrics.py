@@ -72,7 +72,11 @@ METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
 # metrics only some tasks record (the leaderboard shows them where board.toml asks)
 EXTRA_METRICS: dict[str, tuple[str, str, tuple[float, float] | None]] = {
     "ego_collisions_per_km": ("ego_collisions", "pooled", None),
+    "normalized_score": ("normalized_score", "mean", None),
+    "length": ("length", "mean", None),
 }
+# derived per episode, and summarised, only on tasks that define them (control tasks)
+TASK_KEYS = ("normalized_score",)
 RAW_KEYS = ("seed", "length", "reward_sum", "terminated", "truncated", "km", "progress_m",
             "route_length_m", "goal_reached", "events", "clipped_actions", "predicted_return",
             "prediction", "trace", "failure")
@@ -96,6 +100,16 @@ def infraction_penalty(collisions: int, infractions: dict[str, int]) -> float:
     return penalty
 
 
+def normalized_score(spec: TaskSpec, ret: float) -> float | None:
+    """D4RL's normalised score, 100 (R - R_random) / (R_expert - R_random), on tasks whose spec
+    gives the reference returns (``ref_min_score``, ``ref_max_score``); else None."""
+    p = spec.params
+    if "ref_min_score" not in p or "ref_max_score" not in p:
+        return None
+    low, high = float(p["ref_min_score"]), float(p["ref_max_score"])
+    return 100.0 * (ret - low) / (high - low)
+
+
 def agent_failed(raw: dict[str, Any]) -> bool:
     failure = raw["failure"]
     return failure is not None and failure.get("source", "agent") == "agent"
@@ -113,14 +127,19 @@ def derive_episode(raw: dict[str, Any], spec: TaskSpec) -> dict[str, Any]:
     rc = route_completion(raw["progress_m"], raw["route_length_m"], raw["goal_reached"])
     duration = raw["length"] * spec.dt
     ds = 0.0 if failed else max(0.0, rc * infraction_penalty(collisions, infractions))
+    ret = raw["reward_sum"] - (event_penalty(spec) if failed else 0.0)
+    task_metrics = {}
+    if (score := normalized_score(spec, ret)) is not None:
+        task_metrics["normalized_score"] = score
     return {
-        "return": raw["reward_sum"] - (event_penalty(spec) if failed else 0.0),
+        "return": ret,
         "success": success(raw["failure"] is not None, collisions, raw["goal_reached"]),
         "route_completion": rc,
         "driving_score": ds,
         "speed": 1000.0 * raw["km"] / duration if duration > 0 else 0.0,
         "collisions": collisions,
         "infractions": infractions,
+        **task_metrics,
     }
 
 
@@ -191,7 +210,7 @@ def _bootstrap(runs: Sequence[tuple[np.ndarray, np.ndarray]], how: str) -> tuple
 
 def metric_summary(key: str, episodes: Sequence[dict[str, Any]]) -> dict[str, float | None]:
     """mean, std, ci95_low, ci95_high of one summary metric over one run's episodes."""
-    name, how, _ = METRICS[key]
+    name, how, bounds = METRICS[key] if key in METRICS else EXTRA_METRICS[key]
     values, km = _field(episodes, name), _weights(episodes, how)
     mean = _stat(values, km, how)
     out: dict[str, float | None] = {"mean": mean, "std": None, "ci95_low": None,
@@ -202,7 +221,7 @@ def metric_summary(key: str, episodes: Sequence[dict[str, Any]]) -> dict[str, fl
         out["std"] = float(values.std(ddof=1))
     if how == "rate":
         out["ci95_low"], out["ci95_high"] = wilson(float(values.sum()) / 100.0, len(values))
-    elif how in ("pooled", "per_decision") or (METRICS[key][2] is not None and len(values) > 1):
+    elif how in ("pooled", "per_decision") or (bounds is not None and len(values) > 1):
         out["ci95_low"], out["ci95_high"] = _bootstrap([(values, km)], how)
     elif len(values) > 1:
         half = 1.96 * out["std"] / math.sqrt(len(values))
@@ -213,6 +232,9 @@ def metric_summary(key: str, episodes: Sequence[dict[str, Any]]) -> dict[str, fl
 def summarize(episodes: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """Summary metrics of per-episode records (as made by :func:`episode_record`)."""
     summary: dict[str, Any] = {key: metric_summary(key, episodes) for key in METRICS}
+    for key in TASK_KEYS:          # control tasks: their normalised score
+        if episodes and all(key in e for e in episodes):
+            summary[key] = metric_summary(key, episodes)
     km = _field(episodes, "km")
     kinds = sorted({k for e in episodes for k in e["infractions"]})
     summary["infractions_per_km_by_type"] = {

@@ -148,7 +148,7 @@ def _differs(a: Any, b: Any) -> bool:
 
 def check_consistent(results: dict[str, Any], where: str) -> None:
     """Refuse a file whose seeds, derived episode fields or summary disagree with its raw facts."""
-    from splt_bench.harness.metrics import DERIVED_KEYS, derive_episode, summarize
+    from splt_bench.harness.metrics import DERIVED_KEYS, TASK_KEYS, derive_episode, summarize
 
     spec = task_of(results, where)
     split = results.get("seed_split", "eval")
@@ -163,8 +163,8 @@ def check_consistent(results: dict[str, Any], where: str) -> None:
                            f"{split} seeds {spec.seeds[split]}")
     for k, episode in enumerate(results["episodes"]):
         derived = derive_episode(episode, spec)
-        for key in DERIVED_KEYS:
-            if _differs(episode[key], derived[key]):
+        for key in (*DERIVED_KEYS, *(k for k in TASK_KEYS if k in derived)):
+            if _differs(episode.get(key), derived[key]):
                 raise ResultsError(f"{where}: field 'episodes.{k}.{key}' = {episode[key]!r} "
                                    f"disagrees with its raw facts ({derived[key]!r})")
     summary = summarize(results["episodes"])

@@ -17,7 +17,8 @@ from splt_bench.tasks.spec import TaskSpec
 # task backend -> its oracle module (imported on first use)
 ORACLES = {"brake_or_go": "splt_bench.oracles.brake_or_go",
            "nocrash": "splt_bench.oracles.nocrash",
-           "highway": "splt_bench.oracles.highway"}
+           "highway": "splt_bench.oracles.highway",
+           "mujoco": "splt_bench.oracles.mujoco"}
 
 
 def oracle_of(spec: TaskSpec) -> ModuleType:
@@ -26,9 +27,12 @@ def oracle_of(spec: TaskSpec) -> ModuleType:
 
 
 def expert_params(spec: TaskSpec) -> dict:
-    """The parameters of the task's best data controller: ``EXPERTS[task id]`` where the oracle
-    module names the task, else its ``EXPERT``."""
+    """The parameters of the task's best data controller: the module's ``expert_params(spec)``
+    where it has one (the controller depends on the dataset recipe), else ``EXPERTS[task id]``
+    where it names the task, else its ``EXPERT``."""
     module = oracle_of(spec)
+    if hasattr(module, "expert_params"):
+        return module.expert_params(spec)
     return getattr(module, "EXPERTS", {}).get(spec.id, module.EXPERT)
 
 

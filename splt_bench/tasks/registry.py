@@ -47,6 +47,12 @@ BACKENDS: dict[str, Backend] = {
         eval_options="splt_bench.tasks.brake_or_go:eval_options",
         has_goal=False,
     ),
+    "mujoco": Backend(
+        env="splt_bench.tasks.mujoco:MujocoTaskEnv",
+        vec="splt_bench.tasks.mujoco:MujocoVec",
+        eval_options="splt_bench.tasks.mujoco:eval_options",
+        has_goal=False,
+    ),
 }
 
 

@@ -23,7 +23,8 @@ from typing import Any
 from splt_bench.core.errors import OptionsError, SpecError
 
 _ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v(\d+)$")
-_SEED_KINDS = ("data", "eval", "tune")
+_SEED_KINDS = ("data", "eval", "tune", "oracle")   # oracle: seeds of oracle training runs
+KINDS = ("driving", "control")   # control tasks (MuJoCo) have no route, goal or infractions
 MIN_EVAL_SEEDS = 1000
 
 
@@ -105,6 +106,24 @@ class TaskSpec:
     # optimisation fields), chosen from learning curves on the tuning seeds
     recipe_overrides: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     options: dict[str, float] = field(default_factory=dict)   # task options (non-default only)
+    kind: str = "driving"
+    # [datasets.<name>]: recipes besides the default [dataset] (`generate --recipe NAME`)
+    recipes: dict[str, DatasetRecipe] = field(default_factory=dict)
+
+    @property
+    def is_control(self) -> bool:
+        """A control task (MuJoCo): no route, goal or infractions; judged by its return."""
+        return self.kind == "control"
+
+    def with_recipe(self, name: str | None) -> TaskSpec:
+        """This task with dataset recipe ``name`` as its ``dataset`` (None or the default
+        recipe's name: the spec itself)."""
+        if name is None or name == self.dataset.name:
+            return self
+        if name not in self.recipes:
+            known = ", ".join([self.dataset.name, *self.recipes])
+            raise OptionsError(f"{self.id}: unknown dataset recipe '{name}' (known: {known})")
+        return replace(self, dataset=self.recipes[name])
 
     @property
     def dial_value(self) -> float | None:
@@ -216,16 +235,22 @@ def load_spec(path: Path) -> TaskSpec:
         raise SpecError(f"{path}: field 'version' = {version} does not match id {task_id!r}")
     if path.stem != task_id:
         raise SpecError(f"{path}: file name should be {task_id}.toml")
-    ds = _get(raw, "dataset", dict, path)
-    known = {"name", "version", "oracle", "episodes_per_shard"}
-    recipe = DatasetRecipe(
-        name=_get(ds, "name", str, path, "dataset."),
-        version=_get(ds, "version", int, path, "dataset."),
-        oracle=_get(ds, "oracle", str, path, "dataset."),
-        episodes_per_shard=_get(ds, "episodes_per_shard", int, path, "dataset."),
-        params={k: v for k, v in ds.items() if k not in known},
-    )
-    return TaskSpec(
+    recipe = _recipe(_get(raw, "dataset", dict, path), path, "dataset.")
+    recipes = _get(raw, "datasets", dict, path) if "datasets" in raw else {}
+    recipes = {name: _recipe(_get(recipes, name, dict, path, "datasets."), path,
+                             f"datasets.{name}.") for name in recipes}
+    for name, other in recipes.items():
+        if other.name != name or name == recipe.name:
+            raise SpecError(f"{path}: field 'datasets.{name}.name' = {other.name!r} should be "
+                            f"{name!r}, and differ from the default recipe's")
+    kind = raw.get("kind", "driving")
+    if kind not in KINDS:
+        raise SpecError(f"{path}: field 'kind' = {kind!r} should be one of {', '.join(KINDS)}")
+    if kind == "control":
+        route = float(raw.get("route_length_m", 0.0))
+    else:
+        route = _get(raw, "route_length_m", float, path)
+    spec = TaskSpec(
         id=task_id,
         name=_get(raw, "name", str, path),
         version=version,
@@ -234,7 +259,7 @@ def load_spec(path: Path) -> TaskSpec:
         tags=tuple(_get(raw, "tags", list, path)),
         dt=_get(raw, "dt", float, path),
         max_steps=_get(raw, "max_steps", int, path),
-        route_length_m=_get(raw, "route_length_m", float, path),
+        route_length_m=route,
         obs_dim=_get(raw, "obs_dim", int, path),
         action_dim=_get(raw, "action_dim", int, path),
         params=dict(_get(raw, "params", dict, path)),
@@ -242,7 +267,24 @@ def load_spec(path: Path) -> TaskSpec:
         dataset=recipe,
         path=path,
         sha256=hashlib.sha256(raw_bytes).hexdigest(),
+        kind=kind,
+        recipes=recipes,
         **_declarations(raw, path, task_id, _get(raw, "obs_dim", int, path)),
+    )
+    if spec.is_control and spec.dial is not None:
+        raise SpecError(f"{path}: a control task is deterministic given its seed and declares "
+                        "no [dial]")
+    return spec
+
+
+def _recipe(ds: dict, path: Path, where: str) -> DatasetRecipe:
+    known = {"name", "version", "oracle", "episodes_per_shard"}
+    return DatasetRecipe(
+        name=_get(ds, "name", str, path, where),
+        version=_get(ds, "version", int, path, where),
+        oracle=_get(ds, "oracle", str, path, where),
+        episodes_per_shard=_get(ds, "episodes_per_shard", int, path, where),
+        params={k: v for k, v in ds.items() if k not in known},
     )
 
 

@@ -1,0 +1,159 @@
+"""MuJoCo control tasks: specs without a route, seeded rollouts, oracles, data, metrics."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from safetensors.torch import save_file
+
+from splt_bench.core.errors import OptionsError, SpecError
+from splt_bench.harness.metrics import derive_episode, summarize
+from splt_bench.oracles import mujoco as oracle
+from splt_bench.tasks import get_spec
+from splt_bench.tasks.registry import make_vec
+from splt_bench.tasks.spec import load_spec
+
+TASKS = ("halfcheetah-v1", "hopper-v1", "walker2d-v1")
+
+
+def fake_actors(root: Path, task: str, scale: dict[str, float]) -> None:
+    """Actor files for the task's levels: small random ReLU nets (not trained oracles)."""
+    spec = get_spec(task)
+    gen = torch.Generator().manual_seed(0)
+    for level, s in scale.items():
+        net = oracle.Actor(spec.obs_dim, spec.action_dim, 32)
+        state = {k: s * torch.randn(v.shape, generator=gen) for k, v in net.state_dict().items()}
+        path = oracle.actor_path(spec, level, root)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        save_file(state, str(path))
+
+
+@pytest.fixture
+def weights(tmp_path, monkeypatch):
+    monkeypatch.setattr(oracle, "WEIGHTS", tmp_path / "oracles")
+    oracle._actor.cache_clear()
+    yield tmp_path / "oracles"
+    oracle._actor.cache_clear()
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_control_specs_have_no_route_and_no_dial(task):
+    spec = get_spec(task)
+    assert spec.is_control and spec.dial is None and spec.route_length_m == 0.0
+    assert len(spec.features) == spec.obs_dim
+    assert spec.with_recipe("medium-expert").dataset.params["expert_share"] == 0.5
+    with pytest.raises(OptionsError, match="unknown dataset recipe 'replay'"):
+        spec.with_recipe("replay")
+
+
+def test_a_control_spec_with_a_dial_is_refused(tmp_path):
+    text = get_spec("hopper-v1").path.read_text() + (
+        '\n[dial]\nname = "noise"\ndefault = 0.5\nmeaning = "x"\n')
+    path = tmp_path / "hopper-v1.toml"
+    path.write_text(text)
+    with pytest.raises(SpecError, match="declares no \\[dial\\]"):
+        load_spec(path)
+
+
+def test_a_seeded_rollout_repeats_and_reports_forward_motion():
+    spec = get_spec("halfcheetah-v1")
+    runs = []
+    for _ in range(2):
+        vec = make_vec(spec, 2)
+        obs = [vec.reset([5, 6])]
+        for t in range(20):
+            batch = vec.step(np.full((2, spec.action_dim), 0.5 * np.sin(t)))
+            obs.append(batch.observation)
+        vec.close()
+        runs.append(np.stack(obs))
+    np.testing.assert_array_equal(runs[0], runs[1])
+    assert not np.array_equal(runs[0][:, 0], runs[0][:, 1])       # seeds differ
+    assert batch.events.progress_m.tolist() == [0.0, 0.0]         # no route
+    assert (batch.events.distance_m >= 0).all() and batch.events.collisions.sum() == 0
+
+
+def test_the_normalised_score_is_d4rls_on_a_hand_built_episode():
+    spec = get_spec("hopper-v1")
+    raw = {"seed": 0, "length": 1000, "reward_sum": 3234.3, "terminated": False,
+           "truncated": True, "km": 1.0, "progress_m": 0.0, "route_length_m": 0.0,
+           "goal_reached": None, "events": [], "clipped_actions": 0, "predicted_return": None,
+           "prediction": None, "trace": {}, "failure": None}
+    top = derive_episode(raw, spec)
+    assert top["normalized_score"] == pytest.approx(100.0)
+    bottom = derive_episode({**raw, "reward_sum": -20.272305}, spec)
+    assert bottom["normalized_score"] == pytest.approx(0.0, abs=1e-9)
+    summary = summarize([{**raw, **top}, {**raw, **bottom}])
+    assert summary["normalized_score"]["mean"] == pytest.approx(50.0)
+    assert "normalized_score" not in derive_episode(raw, get_spec("brake-or-go-v1"))
+
+
+def test_the_oracle_refuses_a_bad_actor_file_in_one_line(weights):
+    spec = get_spec("hopper-v1")
+    path = oracle.actor_path(spec, "medium")
+    path.parent.mkdir(parents=True)
+    path.write_bytes(b"not safetensors")
+    with pytest.raises(SpecError, match="cannot read the oracle's actor") as e:
+        oracle.autopilot(spec)
+    assert "\n" not in str(e.value)
+    save_file({"mu.weight": torch.zeros(3, 8)}, str(path))
+    oracle._actor.cache_clear()
+    with pytest.raises(SpecError, match="not a SAC actor"):
+        oracle.autopilot(spec)
+
+
+def test_a_medium_expert_dataset_mixes_both_oracles_and_records_them(weights, tmp_path):
+    from splt_bench.data import load
+    from splt_bench.data.generate import generate
+
+    fake_actors(weights, "hopper-v1", {"medium": 0.3, "expert": 1.0})
+    out = tmp_path / "me"
+    manifest = generate("hopper-v1", 600, 0, out, episodes_per_shard=8, progress=False,
+                        recipe="medium-expert")
+    assert manifest["dataset_id"] == "hopper-v1/medium-expert-v1"
+    assert "--recipe medium-expert" in manifest["command"]
+    assert set(manifest["generator"]["oracle_weights"]) == {"medium", "expert"}
+    assert {"random_return", "expert_return"} <= set(manifest["reference"])
+    oracles = set(load(out).episode_table.column("oracle").to_pylist())
+    assert oracles == {"sac-medium", "sac-expert"}
+    assert "## Reference returns" in (out / "README.md").read_text()
+    again = generate("hopper-v1", 600, 0, tmp_path / "again", episodes_per_shard=8,
+                     progress=False, recipe="medium-expert")
+    assert again["shards"] == manifest["shards"]
+
+
+def test_an_exported_sb3_actor_acts_as_sb3_does(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+    from stable_baselines3 import SAC
+
+    from splt_bench.oracles.sac import actor_tensors
+
+    model = SAC("MlpPolicy", gym.make("Hopper-v5"), seed=0, device="cpu")
+    path = tmp_path / "actor.safetensors"
+    save_file(actor_tensors(model), str(path))
+    actor = oracle.load_actor(path, 11, 3)
+    obs = np.random.default_rng(0).normal(size=(5, 11)).astype(np.float32)
+    ours = actor(torch.as_tensor(obs)).detach().numpy()
+    theirs = np.stack([model.predict(o, deterministic=True)[0] for o in obs])
+    np.testing.assert_allclose(ours, theirs, atol=1e-6)
+
+
+def test_a_resumed_oracle_run_equals_an_uninterrupted_one(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    from safetensors.torch import load_file
+
+    from splt_bench.oracles.sac import train_sac
+
+    kw = dict(eval_every=150, learning_starts=100, log=lambda m: None)
+    whole = train_sac("Hopper-v5", 3, 300, tmp_path / "a", **kw)
+    train_sac("Hopper-v5", 3, 150, tmp_path / "b", **kw)
+    resumed = train_sac("Hopper-v5", 3, 300, tmp_path / "b", resume=True, **kw)
+    assert [p["eval_return"] for p in whole] == [p["eval_return"] for p in resumed]
+    a, b = load_file(str(tmp_path / "a" / "actor-300.safetensors")), load_file(
+        str(tmp_path / "b" / "actor-300.safetensors"))
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    assert json.loads((tmp_path / "b" / "curve.json").read_text())["curve"][-1]["steps"] == 300
