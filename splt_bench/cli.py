@@ -362,8 +362,9 @@ def inspect(
             if fails[f"predicted_{head}"] is None:
                 continue
             pred = Table(f"predicted {at} the failure", "mean", "reaches half the realised",
-                         title=f"{fails['steps']} failure steps (a failure once per window "
-                         f"holding it); realised {head} {fails[f'realised_{head}']:.2f}")
+                         title=f"{fails.get(f'{head}_steps', fails['steps'])} failure steps (a "
+                         "failure once per window holding it, the value head's where a step "
+                         f"precedes it); realised {head} {fails[f'realised_{head}']:.2f}")
             for name, p in fails[f"predicted_{head}"].items():
                 pred.add_row(name.replace("_", " "), f"{p['mean']:.2f}",
                              f"{100 * p['caught']:.1f} %")

@@ -124,6 +124,19 @@ def test_a_medium_expert_dataset_mixes_both_oracles_and_records_them(weights, tm
                      progress=False, recipe="medium-expert")
     assert again["shards"] == manifest["shards"]
 
+    # scored with the dataset named, a run lands in that dataset's own table, control columns
+    from splt_bench.harness.leaderboard import publish
+    from splt_bench.harness.score import provenance, score
+
+    score("hopper-v1", "autopilot:level=expert", 2, out=tmp_path / "res" / "ap.json",
+          progress=False, overrides=provenance(None, out, None))
+    tables = publish([tmp_path / "res"], tmp_path / "board")
+    assert list(tables) == ["hopper-v1.medium-expert-v1"]
+    table = (tmp_path / "board" / "tables" / "hopper-v1.medium-expert-v1.md").read_text()
+    header = next(line for line in table.splitlines() if line.startswith("| Agent"))
+    assert "Normalised score" in header and "Driving score" not in header
+    assert "paper" not in table.split(header)[1]      # no paper number for an autopilot row
+
 
 def test_an_exported_sb3_actor_acts_as_sb3_does(tmp_path):
     pytest.importorskip("stable_baselines3")
@@ -157,3 +170,13 @@ def test_a_resumed_oracle_run_equals_an_uninterrupted_one(tmp_path):
         str(tmp_path / "b" / "actor-300.safetensors"))
     assert all(torch.equal(a[k], b[k]) for k in a)
     assert json.loads((tmp_path / "b" / "curve.json").read_text())["curve"][-1]["steps"] == 300
+
+
+def test_train_oracle_refuses_a_driving_task_in_one_line():
+    from typer.testing import CliRunner
+
+    from splt_bench.cli import app
+
+    result = CliRunner().invoke(app, ["train-oracle", "brake-or-go-v1"])
+    assert result.exit_code == 2
+    assert "brake-or-go-v1 is not one" in result.output

@@ -223,7 +223,9 @@ def test_inspect_reads_the_world_decoder_at_the_datas_failures(saved_checkpoint,
     # a failure is a terminal step with a penalty; a step past the episode's end is none
     assert (windows["terminals"][where] > 0).all() and (windows["rewards"][where] < 0).all()
     report = failure_report(model.eval(), windows)
-    assert report["steps"] == int(where.sum())
+    assert report["steps"] == report["reward_steps"] == int(where.sum())
+    # the value head is read one step before: failures at a window's first step have none
+    assert report["value_steps"] == int(where[:, 1:].sum())
     assert report["realised_reward"] == pytest.approx(float(windows["rewards"][where].mean()))
     assert report["realised_value"] is not None
     p = report["predicted_reward"]

@@ -167,6 +167,7 @@ def failure_report(model, windows: dict[str, np.ndarray]) -> dict[str, Any] | No
     for head, parts in got.items():
         v = {k: np.concatenate(x).astype(np.float64) for k, x in parts.items()}
         realised = v.pop("realised")
+        report[f"{head}_steps"] = len(realised)   # value: not at a window's first step
         report[f"realised_{head}"] = float(realised.mean()) if len(realised) else None
         report[f"predicted_{head}"] = {
             name: {"mean": float(pred.mean()), "caught": float((pred <= realised / 2).mean())}

@@ -23,7 +23,6 @@ import numpy as np
 from splt_bench.tasks.base import SerialVec, StepResult, TaskEnv
 from splt_bench.tasks.spec import TaskSpec
 
-
 log = logging.getLogger(__name__)
 
 
