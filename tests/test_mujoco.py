@@ -180,3 +180,16 @@ def test_train_oracle_refuses_a_driving_task_in_one_line():
     result = CliRunner().invoke(app, ["train-oracle", "brake-or-go-v1"])
     assert result.exit_code == 2
     assert "brake-or-go-v1 is not one" in result.output
+
+
+def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
+    pytest.importorskip("stable_baselines3")
+    from splt_bench.core.errors import SpltBenchError
+    from splt_bench.oracles.sac import train_sac
+
+    state = tmp_path / "run" / "state"
+    state.mkdir(parents=True)
+    (state / "meta.json").write_text('{"curve": []}')
+    with pytest.raises(SpltBenchError, match="not a resumable SAC state") as e:
+        train_sac("Hopper-v5", 0, 10, tmp_path / "run", resume=True, log=lambda m: None)
+    assert "\n" not in str(e.value)

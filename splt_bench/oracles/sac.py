@@ -26,8 +26,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from safetensors import SafetensorError
 from safetensors.torch import load_file, save_file
 
+from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.io import atomic_write, atomic_write_json, read_json
 from splt_bench.tasks.mujoco import quiet_mujoco
 
@@ -142,8 +144,8 @@ def train_sac(env_id: str, seed: int, steps: int, out: Path, eval_every: int = 1
         import gymnasium as gym
         from stable_baselines3 import SAC
     except ImportError as e:  # pragma: no cover - depends on the optional extra
-        raise SystemExit(f"train-oracle needs stable-baselines3 ({e}); "
-                         "pip install 'splt-bench[oracles]'") from None
+        raise SpltBenchError(f"train-oracle needs stable-baselines3 ({e}); "
+                             "pip install 'splt-bench[oracles]'") from None
     out = Path(out)
     quiet_mujoco()
     torch.set_num_threads(1)
@@ -152,7 +154,11 @@ def train_sac(env_id: str, seed: int, steps: int, out: Path, eval_every: int = 1
                 verbose=0)
     curve: list[dict] = []
     if resume and (out / "state" / "meta.json").exists():
-        curve = _load_state(model, out)
+        try:
+            curve = _load_state(model, out)
+        except (KeyError, ValueError, TypeError, RuntimeError, OSError, SafetensorError) as e:
+            raise SpltBenchError(f"{out / 'state'}: not a resumable SAC state ({type(e).__name__}:"
+                                 f" {str(e)[:200]}); remove the folder to start over") from None
         log(f"resumed {env_id} seed {seed} at {model.num_timesteps} steps")
     wall = curve[-1]["wall_s"] if curve else 0.0
     while model.num_timesteps < steps:
