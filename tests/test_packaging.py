@@ -16,6 +16,8 @@ def test_wheel_carries_task_specs_and_dataset_cards(tmp_path):
         assert f"splt_bench/_specs/tasks/{spec.name}" in names
     assert "splt_bench/_specs/datasets/brake-or-go-v1/idm-mix-v1/manifest.json" in names
     assert "splt_bench/harness/results.schema.json" in names
+    for actor in (root / "splt_bench" / "reference_models" / "oracles").rglob("*.safetensors"):
+        assert actor.relative_to(root).as_posix() in names      # the MuJoCo oracles
 
 
 def test_resources_resolve():
