@@ -193,3 +193,18 @@ def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
     with pytest.raises(SpltBenchError, match="not a resumable SAC state") as e:
         train_sac("Hopper-v5", 0, 10, tmp_path / "run", resume=True, log=lambda m: None)
     assert "\n" not in str(e.value)
+
+
+def test_the_published_halfcheetah_medium_shard_regenerates(tmp_path):
+    """Shard 0 of datasets/halfcheetah-v1/medium-v1 regenerates from the committed oracle."""
+    from splt_bench.core.resources import datasets_dir
+    from splt_bench.data.generate import GenerateConfig, _write_shard, generate_shard
+
+    published = json.loads((datasets_dir() / "halfcheetah-v1" / "medium-v1" /
+                            "manifest.json").read_text())
+    g = published["generator"]
+    config = GenerateConfig(g["task_id"], g["steps"], g["seed"], g["episodes_per_shard"])
+    assert config.identity() == g          # same recipe, spec and oracle weights
+    records, params = generate_shard(config, 0)
+    shard = _write_shard(tmp_path, config, 0, records, params)
+    assert shard["content_sha256"] == published["shards"][0]["content_sha256"]
