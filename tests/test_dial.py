@@ -17,8 +17,13 @@ from splt_bench.tasks.brake_or_go import brakes, eval_options
 DIAL_SWEEPS = Path(__file__).resolve().parent.parent / "leaderboard" / "dial"
 
 
-def test_every_task_declares_a_dial_and_checks_its_options():
+def test_every_driving_task_declares_a_dial_and_checks_its_options():
     for spec in list_tasks():
+        if spec.is_control:       # deterministic given the seed: no dial, no task options
+            assert spec.dial is None
+            with pytest.raises(OptionsError, match="known: none"):
+                spec.with_options({"noise": 0.5})
+            continue
         assert spec.dial is not None and 0 <= spec.dial.default <= 1 and spec.dial.meaning
         assert spec.with_options({spec.dial.name: spec.dial.default}) is spec   # the default
         assert spec.with_options({spec.dial.name: 0.2}).dial_value == 0.2
