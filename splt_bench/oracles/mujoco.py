@@ -81,12 +81,23 @@ def load_actor(path: Path, obs_dim: int, act_dim: int) -> Actor:
     return actor.eval()
 
 
-@cache
-def _actor(task_id: str, path: str, obs_dim: int, act_dim: int) -> Actor:
-    if not Path(path).exists():
+def committed_actor(spec: TaskSpec, level: str) -> Path:
+    """The committed actor file of oracle ``level``; one line where it is not there."""
+    path = actor_path(spec, level)
+    if not path.exists():
         raise SpecError(f"{path}: this oracle has not been trained and committed yet "
-                        f"(splt-bench train-oracle {task_id})")
+                        f"(splt-bench train-oracle {spec.id})")
+    return path
+
+
+@cache
+def _actor(path: str, obs_dim: int, act_dim: int) -> Actor:
     return load_actor(Path(path), obs_dim, act_dim)
+
+
+def oracle_actor(spec: TaskSpec, level: str) -> Actor:
+    """Oracle ``level``'s actor, read once per file."""
+    return _actor(str(committed_actor(spec, level)), spec.obs_dim, spec.action_dim)
 
 
 class SACPolicy:
@@ -98,8 +109,7 @@ class SACPolicy:
         if not np.isfinite(noise) or noise < 0:
             raise ValueError(f"noise = {noise!r} should be a finite number >= 0")
         self.spec, self.noise = spec, float(noise)
-        self.actors = {lv: _actor(spec.id, str(actor_path(spec, lv)), spec.obs_dim,
-                                  spec.action_dim) for lv in {level}}
+        self.actors = {level: oracle_actor(spec, level)}
         self.fixed = level
         self.levels: list[str] = []
         self.rngs: list[np.random.Generator] = []
@@ -108,8 +118,7 @@ class SACPolicy:
     def configure(self, levels: Sequence[str], noise_rngs: Sequence[np.random.Generator]) -> None:
         """Per-slot levels and noise streams, kept by the next ``reset_batch`` (data)."""
         for lv in set(levels) - set(self.actors):
-            self.actors[lv] = _actor(self.spec.id, str(actor_path(self.spec, lv)),
-                                     self.spec.obs_dim, self.spec.action_dim)
+            self.actors[lv] = oracle_actor(self.spec, lv)
         self.levels, self.rngs, self.preset = list(levels), list(noise_rngs), True
 
     def reset_batch(self, task: TaskSpec, seeds: Sequence[int]) -> None:
@@ -159,11 +168,7 @@ def identity(spec: TaskSpec) -> dict[str, str]:
     levels = [lv for lv, used in (("medium", share < 1), ("expert", share > 0)) if used]
     out = {}
     for lv in levels:
-        path = actor_path(spec, lv)
-        if not path.exists():
-            raise SpecError(f"{path}: this oracle has not been trained and committed yet "
-                            f"(splt-bench train-oracle {spec.id})")
-        out[lv] = sha256_file(path)
+        out[lv] = sha256_file(committed_actor(spec, lv))
     return out
 
 
