@@ -19,8 +19,8 @@ import numpy as np
 from splt_bench.core.errors import DatasetError
 from splt_bench.core.io import atomic_write_json, read_json, sha256_file
 from splt_bench.core.resources import datasets_dir
-from splt_bench.core.seeding import Stream, stream
 from splt_bench.oracles import expert, expert_label
+from splt_bench.oracles.random import RandomAgent
 from splt_bench.rollout import run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec
@@ -44,30 +44,10 @@ def measure(spec: TaskSpec, episodes: int = EXPERT_EPISODES) -> dict[str, Any]:
     out = {"expert_return": float(np.asarray([r.ret for r in records], np.float64).mean()),
            "expert": expert_label(spec), "task_id": spec.id, "task_sha256": spec.sha256,
            "seeds": [start, start + episodes]}
-    if spec.is_control:            # and the suite's own random return, as D4RL's reference
-        records = run_episodes(spec, UniformPolicy(spec), seeds)
+    if spec.is_control:            # and the suite's own random return (the built-in `random` agent)
+        records = run_episodes(spec, RandomAgent(spec), seeds)
         out["random_return"] = float(np.asarray([r.ret for r in records], np.float64).mean())
     return out
-
-
-class UniformPolicy:
-    """Uniform actions in [-1, 1] per dimension from episode ``seed``'s stream of the built-in
-    ``random`` agent (so its return is that agent's): the random reference of control tasks,
-    as D4RL's random policy."""
-
-    batched = True
-
-    def __init__(self, spec: TaskSpec) -> None:
-        self.dim = spec.action_dim
-        self.rngs: list[np.random.Generator] = []
-
-    def reset_batch(self, task: TaskSpec, seeds) -> None:
-        self.rngs = [stream(s, Stream.RANDOM_AGENT) for s in seeds]
-
-    def act_batch(self, observations: np.ndarray, live: np.ndarray):
-        from splt_bench.core.agents import BatchAction
-
-        return BatchAction(np.stack([rng.uniform(-1.0, 1.0, self.dim) for rng in self.rngs]))
 
 
 def write(folder: Path, dataset_id: str, manifest_sha256: str, task_id: str) -> dict[str, Any]:
