@@ -13,6 +13,7 @@ from rich.console import Console
 from rich.table import Table
 
 from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.executor import parse_executor
 
 app = typer.Typer(help="splt-bench: offline RL benchmarks for stochastic driving.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -89,6 +90,11 @@ def parse_task_options(items: list[str] | None) -> dict[str, float]:
     return options
 
 
+ExecutorOption = Annotated[str, typer.Option(
+    "--executor", help="where the work runs: local (this machine's processes), ray (a local "
+                       "Ray instance, or the cluster RAY_ADDRESS names) or ray:ADDRESS")]
+
+
 @app.command()
 @_errors
 def generate(
@@ -96,7 +102,9 @@ def generate(
     out_dir: Annotated[Path, typer.Option("--out", help="dataset folder")],
     steps: Annotated[int, typer.Option(help="at least this many transitions")] = 100_000,
     seed: Annotated[int, typer.Option(help="base seed of the episode seed streams")] = 0,
-    workers: Annotated[int, typer.Option(help="processes, one shard each")] = 1,
+    workers: Annotated[int, typer.Option(help="shards at once: local processes, or Ray tasks "
+                                              "in flight")] = 1,
+    executor: ExecutorOption = "local",
     episodes_per_shard: Annotated[int | None, typer.Option(help="default: the task spec's")] = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
     reference: Annotated[bool, typer.Option(help="then record the expert return on the task's "
@@ -116,7 +124,7 @@ def generate(
         raise SpltBenchError(f"--seed = {seed} should be in [0, 2**31)")
 
     manifest = run(task, steps, seed, out_dir, workers, episodes_per_shard, progress,
-                   parse_task_options(task_option), recipe)
+                   parse_task_options(task_option), recipe, parse_executor(executor))
     _print_manifest(out_dir, manifest)
     if reference:
         _reference(out_dir)
@@ -271,6 +279,10 @@ def score(
     video: Annotated[int, typer.Option(help="also write the first N episodes as GIFs, "
                                             "<out>.video-<seed>.gif (the task's renderer)")]
     = 0,
+    workers: Annotated[int, typer.Option(help="split the seeds into this many chunks, each "
+                                              "scored by its own copy of the agent: local "
+                                              "processes, or Ray tasks in flight")] = 1,
+    executor: ExecutorOption = "local",
 ) -> None:
     """Score an agent on a task's evaluation seeds."""
     from splt_bench.harness.score import provenance
@@ -278,10 +290,12 @@ def score(
 
     if agent_memory_gb is not None and not 0.5 <= agent_memory_gb <= 4096:
         raise SpltBenchError(f"--agent-memory-gb = {agent_memory_gb} should be in [0.5, 4096]")
+    _positive("--workers", workers)
     overrides = provenance(label, dataset, training_seed)
     results = run(task, agent, episodes, eval_seeds, out_file, batch_size, step_timeout,
                   progress, isolate=isolate, overrides=overrides, memory_gb=agent_memory_gb,
-                  task_options=parse_task_options(task_option), trace=trace, video=video)
+                  task_options=parse_task_options(task_option), trace=trace, video=video,
+                  executor=parse_executor(executor), workers=workers)
     print_summary(results)
     if out_file is not None:
         out.print(f"results written to {out_file}")

@@ -12,7 +12,7 @@ episode table, the statistics and, last, ``manifest.json`` are written at the en
 
 from __future__ import annotations
 
-import multiprocessing as mp
+from collections import deque
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -22,6 +22,7 @@ import numpy as np
 from tqdm import tqdm
 
 from splt_bench.core.errors import DatasetError
+from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.core.seeding import episode_streams
 from splt_bench.core.versions import library_versions
@@ -151,30 +152,24 @@ def _write_shard(out: Path, config: GenerateConfig, index: int, records: list[Ep
             "episode_rows": _episode_rows(records, params, index, first_id)}
 
 
-def _worker(args: tuple[GenerateConfig, int]):
-    return generate_shard(*args)
-
-
-def _results(config: GenerateConfig, todo: Iterator[int], workers: int):
-    if max_envs(config.spec()) is not None:
+def _results(config: GenerateConfig, todo: Iterator[int], workers: int,
+             executor: Executor = LOCAL):
+    """(index, shard) for each index of ``todo``: ``workers`` shards at once, each a process of
+    its own (local) or a Ray task; the shard's bytes do not depend on where it ran."""
+    if executor.is_local and max_envs(config.spec()) is not None:
         # a process-backed vec runs `workers` episodes at once in its own worker processes
         for index in todo:
             yield index, generate_shard(config, index, max(1, workers))
         return
-    if workers <= 1:
+    indices: deque[int] = deque()
+
+    def items():
         for index in todo:
-            yield index, generate_shard(config, index)
-        return
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(workers) as pool:
-        pending = []
-        for index in todo:
-            pending.append((index, pool.apply_async(_worker, ((config, index),))))
-            if len(pending) >= workers:
-                index0, job = pending.pop(0)
-                yield index0, job.get()
-        for index0, job in pending:
-            yield index0, job.get()
+            indices.append(index)
+            yield config, index
+
+    for shard in ordered_map(executor, generate_shard, items(), workers):
+        yield indices.popleft(), shard
 
 
 def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, Any]]:
@@ -200,10 +195,11 @@ def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, An
 
 def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
              episodes_per_shard: int | None = None, progress: bool = True,
-             task_options: dict[str, float] | None = None, recipe: str | None = None
-             ) -> dict[str, Any]:
+             task_options: dict[str, float] | None = None, recipe: str | None = None,
+             executor: Executor = LOCAL) -> dict[str, Any]:
     """Generate (or resume, or verify) a dataset; returns its manifest. ``recipe`` names one
-    of the spec's ``[datasets.<name>]`` recipes (default: its ``[dataset]``)."""
+    of the spec's ``[datasets.<name>]`` recipes (default: its ``[dataset]``); ``executor``
+    where the shards run (``workers`` at once), which changes no byte."""
     from splt_bench.data.reader import load
 
     spec = get_spec(task_id).with_options(task_options)
@@ -234,7 +230,7 @@ def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
 
     bar = tqdm(total=steps, unit="step", desc=f"generate {task_id}", disable=not progress,
                dynamic_ncols=True)
-    results = _results(config, todo(), workers)
+    results = _results(config, todo(), workers, executor)
     try:
         index = 0
         while total < steps:

@@ -17,6 +17,7 @@ from tqdm import tqdm
 from splt_bench.agents.loader import LoadedAgent
 from splt_bench.core.agents import UNDISCOUNTED, PredictionTerms
 from splt_bench.core.errors import OptionsError, SpltBenchError
+from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json
 from splt_bench.core.versions import RESULTS_SCHEMA_VERSION as SCHEMA_VERSION
 from splt_bench.core.versions import SCORING_VERSION, __version__, library_versions
@@ -131,12 +132,25 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
           step_timeout: float = 30.0, progress: bool = True, split: str = "eval",
           isolate: bool = True, overrides: dict[str, Any] | None = None,
           memory_gb: float | None = None, task_options: dict[str, Any] | None = None,
-          trace: bool = False, video: int = 0) -> dict[str, Any]:
+          trace: bool = False, video: int = 0, executor: Executor = LOCAL,
+          workers: int = 1) -> dict[str, Any]:
     """Score an agent; returns the results dict (also written to ``out`` when given).
     ``task_options`` set the task's dial (recorded in the results; default values are not).
     ``trace`` also writes the per-decision trace beside ``out`` (:mod:`.trace`); ``video`` the
-    first that many episodes as GIFs beside it (:mod:`.video`)."""
+    first that many episodes as GIFs beside it (:mod:`.video`). With ``workers > 1`` or a Ray
+    ``executor`` the seeds are split into ``workers`` equal chunks (at most ``batch_size``
+    each), each scored by its own copy of the agent (:func:`score_chunk`) in a process of its
+    own or a Ray task, ``workers`` at once; the records do not depend on the executor."""
     check_run_options(step_timeout, batch_size)
+    fan_out = workers > 1 or not executor.is_local
+    if workers < 1:
+        raise OptionsError(f"--workers = {workers} should be >= 1")
+    if fan_out and not isinstance(agent, str):
+        raise OptionsError("an agent loaded in this process cannot be sent to other workers; "
+                           "pass its spec string")
+    if fan_out and video:
+        raise OptionsError("--video films in this process: use it with --workers 1 and the "
+                           "local executor")
     if trace and out is None:
         raise OptionsError("--trace needs --out (the trace file goes beside the results)")
     if video and out is None:
@@ -172,11 +186,15 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
     try:
         with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
                   disable=not progress, dynamic_ncols=True) as bar:
-            records = run_episodes(spec, loaded.agent, seeds,
-                                   [eval_options(spec, s) for s in seeds],
-                                   batch_size=batch_size, on_done=bar.update,
-                                   on_record=on_record, film=range(min(video, len(seeds))),
-                                   on_frame=filmer.frame if filmer else None)
+            if fan_out:
+                records = _fan_out(spec, str(agent), seeds, batch_size, step_timeout, isolate,
+                                   memory_gb, executor, workers, bar.update, on_record)
+            else:
+                records = run_episodes(spec, loaded.agent, seeds,
+                                       [eval_options(spec, s) for s in seeds],
+                                       batch_size=batch_size, on_done=bar.update,
+                                       on_record=on_record, film=range(min(video, len(seeds))),
+                                       on_frame=filmer.frame if filmer else None)
     except BaseException:
         partial = [finished[k] for k in sorted(finished)]
         if partial and out is not None:
@@ -187,3 +205,34 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
         if callable(close):
             close()
     return write(records, complete=True)
+
+
+def score_chunk(task_id: str, task_options: dict[str, Any], agent: str, seeds: list[int],
+                batch_size: int, step_timeout: float, isolate: bool, memory_gb: float | None
+                ) -> list[EpisodeRecord]:
+    """One worker's share of a fanned-out score: its own copy of the agent on ``seeds``."""
+    spec = get_spec(task_id).with_options(task_options)
+    loaded = load_agent(agent, spec, step_timeout, isolate, memory_gb)
+    try:
+        return run_episodes(spec, loaded.agent, seeds, [eval_options(spec, s) for s in seeds],
+                            batch_size=batch_size)
+    finally:
+        close = getattr(loaded.agent, "close", None)
+        if callable(close):
+            close()
+
+
+def _fan_out(spec: TaskSpec, agent: str, seeds: list[int], batch_size: int,
+             step_timeout: float, isolate: bool, memory_gb: float | None, executor: Executor,
+             workers: int, on_done, on_record) -> list[EpisodeRecord]:
+    size = min(batch_size, math.ceil(len(seeds) / workers))
+    chunks = [seeds[i:i + size] for i in range(0, len(seeds), size)]
+    items = ((spec.id, dict(spec.options), agent, chunk, batch_size, step_timeout, isolate,
+              memory_gb) for chunk in chunks)
+    records: list[EpisodeRecord] = []
+    for got in ordered_map(executor, score_chunk, items, workers):
+        for record in got:
+            on_record(len(records), record)
+            records.append(record)
+        on_done(len(got))
+    return records
