@@ -520,6 +520,34 @@ def train(
                   "curve.png")
 
 
+@app.command()
+@_errors
+def sweep(
+    sweep_file: Annotated[Path, typer.Argument(help="a sweep file (TOML): datasets x model "
+                                                   "kinds x training seeds x agent options")],
+    out_dir: Annotated[Path, typer.Option("--out", help="checkpoints/, results/, sweep.json and "
+                                                        "the tables go here")] = Path("sweep"),
+    workers: Annotated[int, typer.Option(help="cells at once: local processes, or Ray tasks in "
+                                              "flight")] = 1,
+    executor: ExecutorOption = "local",
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+) -> None:
+    """Train and score a grid of runs, resumably, in the leaderboard's layout (see
+    splt_bench/harness/grid.py for the file format); prints training updates/s and scoring
+    episodes/min per kind."""
+    from splt_bench.harness.grid import run_sweep
+
+    _positive("--workers", workers)
+    report = run_sweep(sweep_file, out_dir, workers, parse_executor(executor), progress)
+    table = Table("dataset", "kind", "train updates/s", "score episodes/min")
+    for t in report["throughput"]:
+        table.add_row(t["dataset_id"], t["kind"], *("-" if v is None else f"{v:.3g}" for v in (
+            t["train_updates_per_s"], t["score_episodes_per_min"])))
+    out.print(table)
+    out.print(f"{len(report['cells'])} cells in {report['wall_s']:.0f} s; sweep.json, results/ "
+              f"and the tables in {out_dir}", highlight=False)
+
+
 @app.command("sweep-dial")
 @_errors
 def sweep_dial(
