@@ -166,6 +166,13 @@ def _is_checkpoint(head: str) -> bool:
     return folder.is_dir() and (folder / "config.json").exists()
 
 
+def is_checkpoint_folder(head: str) -> bool:
+    """Whether an agent string's head is a checkpoint folder by path (not a built-in or a
+    shipped reference checkpoint's name)."""
+    return (head not in BUILTIN_NAMES and reference_checkpoint(head) is None
+            and _is_checkpoint(head))
+
+
 def _is_factory(head: str, rest: list[str]) -> bool:
     return head not in BUILTIN_NAMES and not _is_checkpoint(head) and bool(rest) and (
         "=" not in rest[0])

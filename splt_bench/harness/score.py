@@ -14,7 +14,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from splt_bench.agents.loader import LoadedAgent
+from splt_bench.agents.loader import LoadedAgent, is_checkpoint_folder
 from splt_bench.core.agents import UNDISCOUNTED, PredictionTerms
 from splt_bench.core.errors import OptionsError, SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
@@ -201,10 +201,14 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
             write(partial, complete=False)
         raise
     finally:
-        close = getattr(loaded.agent, "close", None)
-        if callable(close):
-            close()
+        _close(loaded)
     return write(records, complete=True)
+
+
+def _close(loaded: LoadedAgent) -> None:
+    close = getattr(loaded.agent, "close", None)
+    if callable(close):
+        close()
 
 
 def score_chunk(task_id: str, task_options: dict[str, Any], agent: str, seeds: list[int],
@@ -217,14 +221,15 @@ def score_chunk(task_id: str, task_options: dict[str, Any], agent: str, seeds: l
         return run_episodes(spec, loaded.agent, seeds, [eval_options(spec, s) for s in seeds],
                             batch_size=batch_size)
     finally:
-        close = getattr(loaded.agent, "close", None)
-        if callable(close):
-            close()
+        _close(loaded)
 
 
 def _fan_out(spec: TaskSpec, agent: str, seeds: list[int], batch_size: int,
              step_timeout: float, isolate: bool, memory_gb: float | None, executor: Executor,
              workers: int, on_done, on_record) -> list[EpisodeRecord]:
+    head, sep, rest = agent.partition(":")
+    if is_checkpoint_folder(head):    # the same folder from any worker's working directory
+        agent = str(Path(head).resolve()) + sep + rest
     size = min(batch_size, math.ceil(len(seeds) / workers))
     chunks = [seeds[i:i + size] for i in range(0, len(seeds), size)]
     items = ((spec.id, dict(spec.options), agent, chunk, batch_size, step_timeout, isolate,
