@@ -28,8 +28,6 @@ sweep's results files are written to ``OUT`` (as ``splt-bench leaderboard`` writ
 
 from __future__ import annotations
 
-import hashlib
-import re
 import time
 import tomllib
 from dataclasses import dataclass, field
@@ -42,8 +40,8 @@ from splt_bench.agents.loader import check_ranges, parse_params
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json
-from splt_bench.harness.results import load_results
 from splt_bench.harness.score import score
+from splt_bench.harness.sweep import _done, _slug
 from splt_bench.models import registry
 from splt_bench.models.registry import KINDS
 
@@ -58,6 +56,7 @@ class Cell:
 
     dataset: str             # dataset folder (absolute)
     dataset_id: str
+    task_id: str             # the dataset's task: where the checkpoint is scored
     kind: str
     seed: int
     agents: tuple[str, ...]  # agent options, "" for the defaults
@@ -78,11 +77,6 @@ class Cell:
 class Sweep:
     path: Path
     cells: list[Cell] = field(default_factory=list)
-
-
-def _slug(options: str) -> str:
-    digest = hashlib.sha256(options.encode()).hexdigest()[:6]
-    return f"{re.sub(r'[^A-Za-z0-9.=]+', '_', options).strip('_')[:40]}-{digest}"
 
 
 def _fail(path: Path, where: str, message: str) -> SpltBenchError:
@@ -180,16 +174,13 @@ def load_sweep(path: Path) -> Sweep:
                         raise _fail(path, where, f"{kind} seed {seed} on {dataset.dataset_id} "
                                                  "is in the sweep twice")
                     seen.add(key)
-                    sweep.cells.append(Cell(str(dataset_path), dataset.dataset_id, kind, seed,
+                    sweep.cells.append(Cell(str(dataset_path), dataset.dataset_id,
+                                            dataset.task_id, kind, seed,
                                             tuple(per_kind.get(kind, agents)), episodes,
                                             recipe, threads, updates))
     if len(sweep.cells) > MAX_CELLS:
         raise _fail(path, "grid", f"{len(sweep.cells)} cells; at most {MAX_CELLS}")
     return sweep
-
-
-def _complete(path: Path) -> bool:
-    return path.is_file() and load_results(path).get("complete") is True
 
 
 def run_cell(cell: Cell, out: str) -> dict[str, Any]:
@@ -216,10 +207,10 @@ def run_cell(cell: Cell, out: str) -> dict[str, Any]:
         agent = str(ckpt) + (f":{options}" if options else "")
         entry: dict[str, Any] = {"agent_options": options,
                                  "results": str(target.relative_to(out_path)),
-                                 "scored_this_run": not _complete(target)}
+                                 "scored_this_run": not _done(target)}
         if entry["scored_this_run"]:
             t0 = time.perf_counter()
-            results = score(_score_task(cell), agent, cell.episodes, out=target,
+            results = score(cell.task_id, agent, cell.episodes, out=target,
                             progress=False)
             wall = time.perf_counter() - t0
             entry.update(score_wall_s=round(wall, 3),
@@ -227,12 +218,6 @@ def run_cell(cell: Cell, out: str) -> dict[str, Any]:
                          episodes_per_min=round(60.0 * len(results["episodes"]) / wall, 3))
         report["scores"].append(entry)
     return report
-
-
-def _score_task(cell: Cell) -> str:
-    from splt_bench.data import load
-
-    return load(Path(cell.dataset)).task_id
 
 
 def run_sweep(path: Path, out: Path, workers: int = 1, executor: Executor = LOCAL,
