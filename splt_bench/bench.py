@@ -52,6 +52,105 @@ def bench_generate(steps: int = 100_000) -> dict[str, Any]:
             "plain_loop_steps_measured": loop_steps, "ratio": round(rate / loop_rate, 1)}
 
 
+def bench_generate_nocrash(task_id: str = "nocrash-train-v2", shards: int = 2,
+                           env_episodes: int = 3) -> dict[str, Any]:
+    """NoCrash generation against the env's own steps/s, by phase, in this process.
+
+    ``shard``: the episodes of ``shards`` dataset shards (oracle, env steps, resets, recording),
+    as ``generate --workers 1`` runs them; ``reference``: the expert's 100 tuning episodes that
+    every manifest of a v2 task carries (a fixed cost per dataset); ``env``: the env's step calls
+    alone (``bench nocrash``, best of one run). The projection for a 300k-step dataset at one
+    worker is 300k / shard rate + the reference time (files and statistics excluded).
+    """
+    from splt_bench.data import reference
+    from splt_bench.data.generate import GenerateConfig, generate_shard
+
+    spec = get_spec(task_id)
+    per_shard = spec.dataset.episodes_per_shard
+    config = GenerateConfig(task_id, 1, 0, per_shard)
+    started, rows = time.perf_counter(), 0
+    for index in range(shards):
+        records, _ = generate_shard(config, index, 1)
+        rows += sum(r.length for r in records)
+    shard_s = time.perf_counter() - started
+    started = time.perf_counter()
+    reference.measure(spec)
+    reference_s = time.perf_counter() - started
+    env = bench_nocrash(task_id, env_episodes, 1)
+    shard_rate = rows / shard_s
+    return {"task": task_id, "shards": shards, "episodes": shards * per_shard, "steps": rows,
+            "shard_s": round(shard_s, 2), "shard_steps_per_s": round(shard_rate),
+            "env_steps_per_s": env["env_steps_per_s"],
+            "env_over_shard_ratio": round(env["env_steps_per_s"] / shard_rate, 2),
+            "reference_episodes": reference.EXPERT_EPISODES,
+            "reference_s": round(reference_s, 1),
+            "projected_300k_steps_s": round(300_000 / shard_rate + reference_s)}
+
+
+def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None = None,
+                workers: int = 1) -> dict[str, Any]:
+    """What a sweep file's full table costs on this machine, projected from measured rates.
+
+    For each (dataset, kind) of the sweep: train ``probe_updates`` updates with the sweep's
+    recipe and threads (training updates/s, and the fixed set-up: loading, windows, statistics),
+    then score the probe checkpoint with each agent option on ``probe_episodes`` tuning episodes
+    (default: the sweep's episode count; scoring episodes/min). The projection runs every cell
+    at those rates: set-up + recipe updates / updates/s + episodes / episodes/min per score,
+    with ``workers`` cells at once at best (no idle worker). The probe model is untrained:
+    its episodes may end sooner or later than a trained model's, which moves the scoring part.
+    """
+    from splt_bench.core.io import read_json
+    from splt_bench.harness.grid import load_sweep
+    from splt_bench.harness.score import score
+    from splt_bench.models import registry
+    from splt_bench.models.recipes import fit
+
+    sweep = load_sweep(Path(path))
+    groups: dict[tuple[str, str], list] = {}
+    for cell in sweep.cells:
+        groups.setdefault((cell.dataset, cell.kind), []).append(cell)
+    rows, total_s = [], 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        for (dataset, kind), cells in groups.items():
+            first = cells[0]
+            ckpt = Path(tmp) / f"{len(rows)}-{kind}"
+            started = time.perf_counter()
+            meta = fit(kind, Path(dataset), first.seed, ckpt, first.recipe, probe_updates,
+                       None, first.threads, progress=False)
+            wall = time.perf_counter() - started
+            loop_s = meta["train_wall_s_this_run"]
+            ups = probe_updates / max(loop_s, 1e-9)
+            updates = first.updates or registry.recipe(kind, first.recipe)[1].updates
+            episodes = probe_episodes or first.episodes
+            scores = []
+            for options in first.agents:
+                agent = str(ckpt) + (f":{options}" if options else "")
+                t0 = time.perf_counter()
+                score(first.task_id, agent, episodes, split="tune", progress=False)
+                epm = 60.0 * episodes / (time.perf_counter() - t0)
+                scores.append({"agent_options": options, "episodes_per_min": round(epm, 2)})
+            train_s = (wall - loop_s) + updates / ups
+            score_s = sum(60.0 * first.episodes / s["episodes_per_min"] for s in scores)
+            rows.append({"dataset_id": first.dataset_id, "kind": kind, "cells": len(cells),
+                         "bf16": read_json(ckpt / "config.json", "config")["train"]["bf16"],
+                         "train_updates_per_s": round(ups, 2), "setup_s": round(wall - loop_s, 1),
+                         "recipe_updates": updates, "scores": scores,
+                         "projected_train_s_per_cell": round(train_s),
+                         "projected_score_s_per_cell": round(score_s)})
+            total_s += len(cells) * (train_s + score_s)
+    for row in rows:
+        share = row["cells"] * (row["projected_train_s_per_cell"] +
+                                row["projected_score_s_per_cell"]) / max(total_s, 1e-9)
+        row["share_pct"] = round(100 * share, 1)
+    train_total = sum(r["cells"] * r["projected_train_s_per_cell"] for r in rows)
+    top = max(rows, key=lambda r: r["share_pct"])
+    return {"sweep": str(Path(path)), "cells": len(sweep.cells), "workers": workers,
+            "probe_updates": probe_updates, "probe_episodes": probe_episodes,
+            "kinds": rows, "projected_hours": round(total_s / workers / 3600, 2),
+            "projected_train_pct": round(100 * train_total / max(total_s, 1e-9), 1),
+            "dominated_by": f"{top['kind']} ({top['share_pct']} %)"}
+
+
 def _median_ms(fn, repeats: int) -> float:
     for _ in range(3):
         fn()
@@ -65,8 +164,9 @@ def _median_ms(fn, repeats: int) -> float:
 
 def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     """SPLT decision latency (32 latent pairs, h 5, history 5), cached against naive recompute,
-    for the ``cpu`` recipe's model (the shipped reference size), the paper's size, and the
-    ``cpu`` model planning 100 episodes in one batch (as when scoring); and training throughput
+    for the ``cpu`` recipe's model (the shipped reference size), the paper's size, the ``cpu``
+    model planning 100 episodes in one batch (as when scoring) and at h 10 (``h10_``, the
+    MuJoCo tasks' horizon); and training throughput
     of the ``cpu`` recipe's model in fp32 and bf16."""
     import torch
 
@@ -77,15 +177,21 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     torch.manual_seed(0)
     obs, act = torch.randn(1, 5, 4) * 10, torch.randn(1, 4, 1)
     cpu_overrides, cpu_train = recipe("splt", "cpu")
-    figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(), "candidates": 32,
+    from splt_bench.models.train import native_bf16
+
+    figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(),
+                               "cpu_capability": torch.backends.cpu.get_cpu_capability(),
+                               "native_bf16": native_bf16(), "candidates": 32,
                                "horizon": 5, "history": 5}
     many = (torch.randn(100, 5, 4) * 10, torch.randn(100, 4, 1))     # 100 episodes at once
-    for prefix, overrides, (o, a), n in (("", cpu_overrides, (obs, act), repeats),
-                                          ("paper_", {}, (obs, act), repeats),
-                                          ("batch100_", cpu_overrides, many, 5)):
+    h10 = {**cpu_overrides, "horizon": 10}           # the MuJoCo tasks' horizon
+    for prefix, overrides, (o, a), n, h in (("", cpu_overrides, (obs, act), repeats, 5),
+                                             ("paper_", {}, (obs, act), repeats, 5),
+                                             ("batch100_", cpu_overrides, many, 5, 5),
+                                             ("h10_", h10, (obs, act), repeats, 10)):
         model = SPLT(SPLTConfig(**overrides)).eval()
-        cached = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=True), n)
-        naive = _median_ms(lambda m=model, o=o, a=a: plan(m, o, a, 5, cached=False), n)
+        cached = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=True), n)
+        naive = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=False), n)
         figures.update({f"{prefix}cached_ms": round(cached, 2),
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})

@@ -654,6 +654,36 @@ def bench_generate(
     _bench("bench_generate", json_file, steps)
 
 
+@bench_app.command("generate-nocrash")
+@_errors
+def bench_generate_nocrash(
+    task: Annotated[str, typer.Option(help="a NoCrash task id")] = "nocrash-train-v2",
+    shards: Annotated[int, typer.Option(help="dataset shards to generate")] = 2,
+    json_file: JsonOut = None,
+) -> None:
+    """NoCrash generation by phase (shards, expert reference) against the env's steps/s."""
+    _positive("--shards", shards)
+    _bench("bench_generate_nocrash", json_file, task, shards)
+
+
+@bench_app.command("sweep")
+@_errors
+def bench_sweep(
+    sweep_file: Annotated[Path, typer.Argument(help="a sweep file (see `splt-bench sweep`)")],
+    probe_updates: Annotated[int, typer.Option(help="training updates measured per kind")] = 50,
+    probe_episodes: Annotated[int | None, typer.Option(
+        help="tuning episodes scored per agent (default: the sweep's episodes)")] = None,
+    workers: Annotated[int, typer.Option(help="cells at once in the projection")] = 1,
+    json_file: JsonOut = None,
+) -> None:
+    """A sweep's full-table wall time, projected from measured updates/s and episodes/min."""
+    _positive("--probe-updates", probe_updates)
+    _positive("--workers", workers)
+    if probe_episodes is not None:
+        _positive("--probe-episodes", probe_episodes)
+    _bench("bench_sweep", json_file, sweep_file, probe_updates, probe_episodes, workers)
+
+
 @bench_app.command("planner")
 @_errors
 def bench_planner(

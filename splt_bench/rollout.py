@@ -189,7 +189,7 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
                  on_record: Callable[[int, EpisodeRecord], None] | None = None,
                  film: Sequence[int] = (),
                  on_frame: Callable[[int, int, np.ndarray], None] | None = None,
-                 ) -> list[EpisodeRecord]:
+                 in_process: bool = False) -> list[EpisodeRecord]:
     """Run one episode per seed and return their records in the order of ``seeds``.
 
     ``options[k]`` is passed to the reset of episode k. ``on_done(n)`` is called whenever ``n``
@@ -197,12 +197,14 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
     its record, so a caller keeps the finished episodes if the run is interrupted. Episodes
     listed in ``film`` are rendered after their reset and after each step:
     ``on_frame(k, t, frame)`` with t = 0 at the reset (an episode run again restarts at 0).
+    ``in_process``: a task whose simulations run one per worker process (SUMO) runs its
+    episodes one at a time in this process instead (the records are the same).
     """
     if batch_size < 1:
         raise ValueError(f"batch_size = {batch_size} should be at least 1")
     options = list(options) if options is not None else [None] * len(seeds)
     film = set(film)
-    batch_size = episodes_at_once(spec, batch_size)
+    batch_size = 1 if in_process and max_envs(spec) else episodes_at_once(spec, batch_size)
     records: dict[int, EpisodeRecord] = {}
     todo = list(range(len(seeds)))
     while todo:
@@ -210,7 +212,7 @@ def run_episodes(spec: TaskSpec, agent: BatchAgent, seeds: Sequence[int],
         filmed = {slot: k for slot, k in enumerate(chunk) if k in film} if on_frame else {}
         done, lost = _run_batch(spec, agent, [int(seeds[k]) for k in chunk],
                                 [options[k] for k in chunk], record, on_done or (lambda n: None),
-                                filmed, on_frame)
+                                filmed, on_frame, in_process)
         for slot, rec in done.items():
             records[chunk[slot]] = rec
             if on_record is not None:
@@ -367,10 +369,10 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                options: list[dict[str, Any] | None], record: bool,
                on_done: Callable[[int], None], film: dict[int, int] | None = None,
                on_frame: Callable[[int, int, np.ndarray], None] | None = None,
-               ) -> tuple[dict[int, EpisodeRecord], set[int]]:
+               in_process: bool = False) -> tuple[dict[int, EpisodeRecord], set[int]]:
     """``film`` maps the slots to render to their episode index for ``on_frame``."""
     n = len(seeds)
-    vec = make_vec(spec, n)
+    vec = make_vec(spec, n, in_process)
 
     def shoot(live: np.ndarray, t: int) -> None:
         for slot, k in (film or {}).items():

@@ -124,3 +124,17 @@ def test_the_nocrash_recipe_trains_the_papers_nocrash_iql(small_dataset, tmp_pat
     assert model["temperature"] == pytest.approx(1 / 3)       # inverse temperature 3
     with pytest.raises(SpltBenchError, match="unknown recipe 'nocrsh'"):
         fit("iql", small_dataset, 0, tmp_path / "bad", recipe="nocrsh", progress=False)
+
+
+@pytest.mark.parametrize("native, forced, expected", [(False, None, False), (True, None, True),
+                                                     (False, True, True), (True, False, False)])
+def test_the_cpu_recipes_bf16_holds_where_the_cpu_computes_bf16(small_dataset, tmp_path,
+                                                                monkeypatch, native, forced,
+                                                                expected):
+    import json
+
+    from splt_bench.models import recipes
+
+    monkeypatch.setattr(recipes, "native_bf16", lambda: native)
+    recipes.fit("bc", small_dataset, 0, tmp_path / "bc", updates=2, bf16=forced, progress=False)
+    assert json.loads((tmp_path / "bc" / "config.json").read_text())["train"]["bf16"] is expected

@@ -166,6 +166,24 @@ def test_scoring_uses_each_route_length(tmp_path):
     assert result["summary"]["route_completion"]["mean"] == pytest.approx(100.0)
 
 
+def test_in_process_episodes_match_worker_episodes(train_spec):
+    """Generation runs the simulation in its own process; the records are the worker's."""
+    policy = autopilot(train_spec)
+    seeds, options = [5, 6], [{"route": 3}, {"route": 4}]
+    workers = run_episodes(train_spec, policy, seeds, options, record=True, batch_size=2)
+    local = run_episodes(train_spec, policy, seeds, options, record=True, in_process=True)
+    assert nocrash_vec._LOCAL, "the in-process simulation was not used"
+    for a, b in zip(workers, local, strict=True):
+        assert (a.length, a.ret, a.events) == (b.length, b.ret, b.events) and a.length > 50
+        np.testing.assert_array_equal(a.trajectory.observations, b.trajectory.observations)
+        np.testing.assert_array_equal(a.trajectory.actions, b.trajectory.actions)
+
+
+def test_an_in_process_vec_runs_one_simulation(train_spec):
+    with pytest.raises(ValueError, match="1 simulation"):
+        NoCrashVec(train_spec, 2, in_process=True)
+
+
 def test_generation_does_not_depend_on_workers(tmp_path):
     from splt_bench.data.generate import generate
 

@@ -29,7 +29,7 @@ from splt_bench.core.versions import library_versions
 from splt_bench.data import describe, reference, schema
 from splt_bench.oracles import oracle_of
 from splt_bench.rollout import EpisodeRecord, run_episodes
-from splt_bench.tasks.registry import get_spec, max_envs
+from splt_bench.tasks.registry import get_spec
 from splt_bench.tasks.spec import TaskSpec
 
 GENERATOR_VERSION = "1"
@@ -80,7 +80,11 @@ def episode_reset_seed(task_id: str, reset_word: int) -> int:
 
 def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = None
                    ) -> tuple[list[EpisodeRecord], list[dict[str, Any]]]:
-    """Run the episodes of shard ``index`` (all of them; the caller may cut the last shard)."""
+    """Run the episodes of shard ``index`` (all of them; the caller may cut the last shard).
+
+    A task whose simulations run one per process (SUMO) runs them one at a time in this process:
+    shards run in parallel as processes or Ray tasks, so no episode waits on pipes to a
+    simulator worker (measured: see ``splt-bench bench generate-nocrash``)."""
     spec = config.spec()
     ids = range(index * config.episodes_per_shard, (index + 1) * config.episodes_per_shard)
     streams = [episode_streams(config.seed, i) for i in ids]
@@ -89,7 +93,7 @@ def generate_shard(config: GenerateConfig, index: int, batch_size: int | None = 
     policy, params = oracle.dataset_policy(spec, spec.dataset, [s[1] for s in streams],
                                            [s[2] for s in streams])
     records = run_episodes(spec, policy, seeds, record=True,
-                           batch_size=batch_size or len(seeds))
+                           batch_size=batch_size or len(seeds), in_process=True)
     for record in records:
         if record.failure is not None:
             raise DatasetError(f"{spec.id}: data episode with seed {record.seed} failed: "
@@ -156,11 +160,6 @@ def _results(config: GenerateConfig, todo: Iterator[int], workers: int,
              executor: Executor = LOCAL):
     """(index, shard) for each index of ``todo``: ``workers`` shards at once, each a process of
     its own (local) or a Ray task; the shard's bytes do not depend on where it ran."""
-    if executor.is_local and max_envs(config.spec()) is not None:
-        # a process-backed vec runs `workers` episodes at once in its own worker processes
-        for index in todo:
-            yield index, generate_shard(config, index, max(1, workers))
-        return
     indices: deque[int] = deque()
 
     def items():
@@ -249,7 +248,7 @@ def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
     finally:
         results.close()
         bar.close()
-    return _finish(out, config, identity, finished)
+    return _finish(out, config, identity, finished, workers, executor, progress)
 
 
 def _cut(records: list[EpisodeRecord], params: list[dict[str, Any]], needed: int):
@@ -262,7 +261,8 @@ def _cut(records: list[EpisodeRecord], params: list[dict[str, Any]], needed: int
 
 
 def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
-            shards: list[dict[str, Any]]) -> dict[str, Any]:
+            shards: list[dict[str, Any]], workers: int = 1, executor: Executor = LOCAL,
+            progress: bool = False) -> dict[str, Any]:
     from splt_bench.data.reader import compute_stats, load
 
     spec = config.spec()
@@ -290,7 +290,8 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
     }
     if spec.declared_inline:            # new task versions: the manifest carries them
         manifest["task"]["observation_features"] = spec.features_table()
-        manifest["reference"] = reference.measure(spec)
+        manifest["reference"] = reference.measure(spec, executor=executor, workers=workers,
+                                                  progress=progress)
     atomic_write_json(out / schema.MANIFEST, manifest)
     (out / schema.PROGRESS).unlink(missing_ok=True)
     dataset = load(out)

@@ -334,7 +334,9 @@ def compare_manifests(found: dict[str, Any], published: dict[str, Any], where: s
             a["content_sha256"] != b["content_sha256"] for a, b in pairs):
         bad = next((b["path"] for a, b in pairs if a["content_sha256"] != b["content_sha256"]),
                    "shard count")
-        raise DatasetError(f"{where}: content differs from the published dataset at {bad}")
+        raise DatasetError(f"{where}: content differs from the published dataset at {bad}"
+                           " (NoCrash and MuJoCo data can differ between CPUs: README, 'Same "
+                           "bytes on which machines')")
     same_bytes = all(a["sha256"] == b["sha256"] for a, b in pairs)
     versions = (found["libraries"]["pyarrow"], published["libraries"]["pyarrow"])
     if same_bytes:

@@ -11,43 +11,78 @@ manifests never change their bytes). Evaluation seeds are never used.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tqdm import tqdm
 
 from splt_bench.core.errors import DatasetError
+from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json, read_json, sha256_file
 from splt_bench.core.resources import datasets_dir
 from splt_bench.oracles import expert, expert_label
 from splt_bench.oracles.random import RandomAgent
 from splt_bench.rollout import run_episodes
-from splt_bench.tasks.registry import eval_options, get_spec
+from splt_bench.tasks.registry import eval_options, get_spec, max_envs
 from splt_bench.tasks.spec import TaskSpec
 
 REFERENCE = "reference.json"
 EXPERT_EPISODES = 100
 
 
-def measure(spec: TaskSpec, episodes: int = EXPERT_EPISODES) -> dict[str, Any]:
-    """The expert's mean return on the first ``episodes`` tuning seeds of ``spec``."""
+CHUNK = 10      # tuning episodes per work item, where the episodes run one per process (SUMO)
+
+
+def measure(spec: TaskSpec, episodes: int = EXPERT_EPISODES, executor: Executor = LOCAL,
+            workers: int = 1, progress: bool = False) -> dict[str, Any]:
+    """The expert's mean return on the first ``episodes`` tuning seeds of ``spec``.
+
+    On a task whose simulations run one per process (SUMO) the episodes run in chunks of
+    ``CHUNK``, ``workers`` at once (processes or Ray tasks, each chunk one episode at a time in
+    its own process); its records do not depend on that, so neither does the mean. Other tasks
+    run every episode in one batch, in this process, as always (a batched torch expert's
+    float32 results may depend on the batch).
+    """
     if "tune" not in spec.seeds or len(spec.seeds["tune"]) < episodes:
         raise DatasetError(f"{spec.path}: no 'seeds.tune' range of {episodes} seeds to measure "
                            "the expert return on")
     start = spec.seeds["tune"].start
     seeds = list(range(start, start + episodes))
-    records = run_episodes(spec, expert(spec), seeds, [eval_options(spec, s) for s in seeds])
-    failed = [r for r in records if r.failure is not None]
-    if failed:
-        raise DatasetError(f"{spec.id}: the expert failed on tuning seed {failed[0].seed} "
-                           f"({failed[0].failure.reason})")
-    out = {"expert_return": float(np.asarray([r.ret for r in records], np.float64).mean()),
+    if max_envs(spec) is None:
+        chunks = [seeds]
+        results: Iterator[list[float]] = iter([episode_returns(spec, "expert", seeds)])
+    else:
+        chunks = [seeds[i:i + CHUNK] for i in range(0, len(seeds), CHUNK)]
+        results = ordered_map(executor, episode_returns,
+                              ((spec, "expert", chunk) for chunk in chunks), workers)
+    returns: list[float] = []
+    with tqdm(total=episodes, unit="episode", desc=f"expert return {spec.id}",
+              disable=not progress, dynamic_ncols=True) as bar:
+        for chunk, got in zip(chunks, results, strict=True):
+            returns.extend(got)
+            bar.update(len(chunk))
+    out = {"expert_return": float(np.asarray(returns, np.float64).mean()),
            "expert": expert_label(spec), "task_id": spec.id, "task_sha256": spec.sha256,
            "seeds": [start, start + episodes]}
     if spec.is_control:            # and the suite's own random return (the built-in `random` agent)
-        records = run_episodes(spec, RandomAgent(spec), seeds)
-        out["random_return"] = float(np.asarray([r.ret for r in records], np.float64).mean())
+        out["random_return"] = float(np.asarray(episode_returns(spec, "random", seeds),
+                                                np.float64).mean())
     return out
+
+
+def episode_returns(spec: TaskSpec, who: str, seeds: list[int]) -> list[float]:
+    """The returns of ``who`` (``expert`` or ``random``) on tuning seeds ``seeds``, in order;
+    a failed episode is a DatasetError (a work item: it depends on its arguments only)."""
+    agent = expert(spec) if who == "expert" else RandomAgent(spec)
+    options = [eval_options(spec, s) for s in seeds] if who == "expert" else None
+    records = run_episodes(spec, agent, seeds, options, in_process=True)
+    failed = [r for r in records if r.failure is not None]
+    if failed:
+        raise DatasetError(f"{spec.id}: the {who} failed on tuning seed {failed[0].seed} "
+                           f"({failed[0].failure.reason})")
+    return [r.ret for r in records]
 
 
 def write(folder: Path, dataset_id: str, manifest_sha256: str, task_id: str) -> dict[str, Any]:

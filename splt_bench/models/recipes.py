@@ -16,7 +16,7 @@ from splt_bench.core.versions import __version__
 from splt_bench.data import load
 from splt_bench.models import registry
 from splt_bench.models.config import TrainConfig
-from splt_bench.models.train import Evaluate, finished_run, train
+from splt_bench.models.train import Evaluate, finished_run, native_bf16, train
 from splt_bench.tasks.registry import get_spec
 
 
@@ -57,6 +57,8 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
         changes["updates"] = updates
     if bf16 is not None:
         changes["bf16"] = bf16
+    elif base.bf16 and not native_bf16():
+        changes["bf16"] = False     # a recipe's bf16 holds where the CPU computes it natively
     if threads is not None:
         changes["threads"] = threads
     cfg = dataclasses.replace(base, **changes)

@@ -12,7 +12,10 @@ Recipes:
   1e-4, batch 256, about 19.5k updates on the toy data (SPLT: about 10 hours on 2 CPU cores);
   IQL: AdamW 3e-4 for the same number of updates.
 * ``cpu`` (default): tuned to reach the paper's toy results in minutes on 2 cores: a narrower,
-  shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16.
+  shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16
+  autocast where the CPU computes bf16 natively (AVX512-BF16 or AMX; ``native_bf16``), else
+  fp32: emulated bf16 trained 7x slower than fp32 on an AVX2 machine (``benchmarks/``). A run
+  records the choice in its config; ``--bf16`` / ``--no-bf16`` force it.
 * ``nocrash``: the ``cpu`` recipe with the NoCrash settings where they differ. BC trains for
   9,000 updates: its learning curve on the NoCrash v2 tuning seeds was still rising at the end of
   the 3,000-update ``cpu`` recipe (28 / 48 / 64 % success), and the 9,000-update run reached

@@ -28,6 +28,14 @@ from splt_bench.models.config import RUNTIME_ONLY, TrainConfig
 from splt_bench.models.gpt import param_groups
 
 
+def native_bf16() -> bool:
+    """Whether this CPU computes bf16 natively (AVX512-BF16 or AMX). Elsewhere torch emulates
+    bf16 autocast, and measured 7x slower than fp32 on an AVX2 machine (``bench planner``)."""
+    cpu = getattr(torch, "cpu", None)
+    return any(bool(getattr(cpu, name, lambda: False)())
+               for name in ("_is_avx512_bf16_supported", "_is_amx_tile_supported"))
+
+
 def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
     d = {k: v for k, v in asdict(cfg).items() if k not in (*RUNTIME_ONLY, "updates")}
     d["betas"] = list(d["betas"])

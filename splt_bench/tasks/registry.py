@@ -88,10 +88,14 @@ def make_env(task_id: str, render_mode: str | None = None) -> gym.Env:
     return resolve(backend(spec).env)(spec, render_mode=render_mode)
 
 
-def make_vec(task: str | TaskSpec, num_envs: int):
-    """The vector form of a task (an id, or a spec with its task options)."""
+def make_vec(task: str | TaskSpec, num_envs: int, in_process: bool = False):
+    """The vector form of a task (an id, or a spec with its task options). ``in_process``: a
+    task bounded by ``max_envs`` runs its one simulation in this process (``num_envs`` = 1)."""
     spec = get_spec(task) if isinstance(task, str) else task
-    return resolve(backend(spec).vec)(spec, num_envs)
+    vec = resolve(backend(spec).vec)
+    if in_process and max_envs(spec) is not None:
+        return vec(spec, num_envs, in_process=True)
+    return vec(spec, num_envs)
 
 
 def max_envs(spec: TaskSpec) -> int | None:

@@ -6,6 +6,11 @@ workers run in parallel). Workers are kept in a per-process pool and reused by l
 worker that raises, dies or does not answer within ``WORKER_TIMEOUT_S`` fails its episode with
 the reason (``StepBatch.failures``) and is replaced by a fresh one. :class:`NoCrashEnv` is the
 single Gymnasium env (slot 0 of the vector form).
+
+``NoCrashVec(spec, 1, in_process=True)`` runs its one simulation in the calling process instead
+(the same requests, answered by the same code, without the pipes): dataset generation uses it,
+one episode at a time, in processes of its own. A SUMO crash then ends the calling process,
+so scoring, where an episode whose simulator dies is run again, keeps the worker processes.
 """
 
 from __future__ import annotations
@@ -71,37 +76,73 @@ def eval_route_length(spec: TaskSpec, seed: int) -> float:
     return load_town(spec.params["town"]).routes[route_of(spec, seed, None)].length_m
 
 
-def serve(inbox: Connection, outbox: Connection) -> None:
-    """Worker loop: one simulation, rebuilt when the task changes."""
-    from splt_bench.tasks.nocrash.sim import NoCrashSim
-    from splt_bench.tasks.registry import get_spec
+class _Simulation:
+    """The worker's state: one simulation, rebuilt when the task changes; answers requests."""
 
-    sim = None
+    def __init__(self) -> None:
+        self.sim = None
+
+    def answer(self, msg: tuple) -> tuple:
+        from splt_bench.tasks.nocrash.sim import NoCrashSim
+        from splt_bench.tasks.registry import get_spec
+
+        try:
+            if msg[0] == "reset":
+                _, task_id, options, seed, route = msg
+                spec = get_spec(task_id).with_options(options)
+                if self.sim is None or self.sim.spec != spec:
+                    self.close()
+                    self.sim = NoCrashSim(spec)
+                obs = self.sim.reset(seed, route)
+                return ("ok", obs, self.sim.route.length_m)
+            if msg[0] == "step":
+                return ("ok", self.sim.step(msg[1]))
+            if msg[0] == "render":
+                return ("ok", self.sim.frame())
+            return ("error", f"unknown request {msg[0]!r}")
+        except Exception as e:
+            return ("error", f"{type(e).__name__}: {e}")
+
+    def close(self) -> None:
+        if self.sim is not None:
+            self.sim.close()
+            self.sim = None
+
+
+def serve(inbox: Connection, outbox: Connection) -> None:
+    """Worker loop: answer requests until "close" or the pipe closes."""
+    state = _Simulation()
     while True:
         try:
             msg = inbox.recv()
         except EOFError:
             break
-        try:
-            if msg[0] == "reset":
-                _, task_id, options, seed, route = msg
-                spec = get_spec(task_id).with_options(options)
-                if sim is None or sim.spec != spec:
-                    if sim is not None:
-                        sim.close()
-                    sim = NoCrashSim(spec)
-                obs = sim.reset(seed, route)
-                outbox.send(("ok", obs, sim.route.length_m))
-            elif msg[0] == "step":
-                outbox.send(("ok", sim.step(msg[1])))
-            elif msg[0] == "render":
-                outbox.send(("ok", sim.frame()))
-            elif msg[0] == "close":
-                break
-        except Exception as e:
-            outbox.send(("error", f"{type(e).__name__}: {e}"))
-    if sim is not None:
-        sim.close()
+        if msg[0] == "close":
+            break
+        outbox.send(state.answer(msg))
+    state.close()
+
+
+class _InProcess:
+    """The worker protocol answered in this process (libsumo: one simulation per process)."""
+
+    def __init__(self) -> None:
+        self.state, self.reply = _Simulation(), ("dead", "no request sent")
+
+    def alive(self) -> bool:
+        return True
+
+    def send(self, *msg) -> None:
+        self.reply = self.state.answer(msg)
+
+    def receive(self, timeout: float) -> tuple:
+        return self.reply
+
+    def kill(self) -> None:
+        self.state.close()
+
+
+_LOCAL: list[_InProcess] = []     # this process's one in-process simulation, reused
 
 
 class _Worker:
@@ -161,6 +202,8 @@ def _shutdown() -> None:
         worker = _POOL.pop()
         worker.send("close")
         worker.kill()
+    while _LOCAL:
+        _LOCAL.pop().kill()
 
 
 class NoCrashVec:
@@ -170,8 +213,10 @@ class NoCrashVec:
     # batched agent decides for all of them in one call
     max_envs: ClassVar[int] = 8
 
-    def __init__(self, spec: TaskSpec, num_envs: int) -> None:
-        self.spec, self.num_envs = spec, num_envs
+    def __init__(self, spec: TaskSpec, num_envs: int, in_process: bool = False) -> None:
+        if in_process and num_envs != 1:
+            raise ValueError(f"an in-process NoCrash vec runs 1 simulation, not {num_envs}")
+        self.spec, self.num_envs, self.in_process = spec, num_envs, in_process
         self.observation_space = observation_space(spec)
         self.action_space = action_space(spec)
         self.workers: list[_Worker | None] = [None] * num_envs
@@ -183,7 +228,11 @@ class NoCrashVec:
 
     def _worker(self, slot: int) -> _Worker:
         if self.workers[slot] is None:
-            self.workers[slot] = _take()
+            if self.in_process:
+                _LOCAL[:] = _LOCAL or [_InProcess()]
+                self.workers[slot] = _LOCAL[0]
+            else:
+                self.workers[slot] = _take()
         return self.workers[slot]
 
     def _fail(self, slot: int, reason: str, dead: bool) -> None:
@@ -247,7 +296,9 @@ class NoCrashVec:
 
     def close(self) -> None:
         for slot, worker in enumerate(self.workers):
-            if worker is not None and worker.alive():
+            if isinstance(worker, _InProcess):
+                pass                      # kept for this process's next in-process vec
+            elif worker is not None and worker.alive():
                 _POOL.append(worker)
             elif worker is not None:
                 worker.kill()
