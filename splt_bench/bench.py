@@ -99,6 +99,8 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
     with ``workers`` cells at once at best (no idle worker). The probe model is untrained:
     its episodes may end sooner or later than a trained model's, which moves the scoring part.
     """
+    from tqdm import tqdm
+
     from splt_bench.core.io import read_json
     from splt_bench.harness.grid import load_sweep
     from splt_bench.harness.score import score
@@ -109,9 +111,11 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
     groups: dict[tuple[str, str], list] = {}
     for cell in sweep.cells:
         groups.setdefault((cell.dataset, cell.kind), []).append(cell)
-    rows, total_s = [], 0.0
-    with tempfile.TemporaryDirectory() as tmp:
+    rows, cost, total_s = [], [], 0.0
+    with tempfile.TemporaryDirectory() as tmp, tqdm(total=len(groups), unit="kind",
+                                                    desc="bench sweep", dynamic_ncols=True) as bar:
         for (dataset, kind), cells in groups.items():
+            bar.set_postfix_str(kind)
             first = cells[0]
             ckpt = Path(tmp) / f"{len(rows)}-{kind}"
             started = time.perf_counter()
@@ -137,16 +141,17 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
                          "recipe_updates": updates, "scores": scores,
                          "projected_train_s_per_cell": round(train_s),
                          "projected_score_s_per_cell": round(score_s)})
-            total_s += len(cells) * (train_s + score_s)
-    for row in rows:
-        share = row["cells"] * (row["projected_train_s_per_cell"] +
-                                row["projected_score_s_per_cell"]) / max(total_s, 1e-9)
-        row["share_pct"] = round(100 * share, 1)
+            cost.append(len(cells) * (train_s + score_s))
+            total_s += cost[-1]
+            bar.update(1)
+    for row, spent in zip(rows, cost, strict=True):
+        row["share_pct"] = round(100 * spent / max(total_s, 1e-9), 1)
     train_total = sum(r["cells"] * r["projected_train_s_per_cell"] for r in rows)
     top = max(rows, key=lambda r: r["share_pct"])
     return {"sweep": str(Path(path)), "cells": len(sweep.cells), "workers": workers,
             "probe_updates": probe_updates, "probe_episodes": probe_episodes,
-            "kinds": rows, "projected_hours": round(total_s / workers / 3600, 2),
+            "kinds": rows, "projected_wall_s": round(total_s / workers, 1),
+            "projected_hours": round(total_s / workers / 3600, 2),
             "projected_train_pct": round(100 * train_total / max(total_s, 1e-9), 1),
             "dominated_by": f"{top['kind']} ({top['share_pct']} %)"}
 

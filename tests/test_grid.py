@@ -64,3 +64,27 @@ def test_a_bad_sweep_file_is_one_line(tmp_path, small_dataset, body, message):
         load_sweep(path)
     assert message in str(err.value) and str(path) in str(err.value)
     assert "\n" not in str(err.value)
+
+
+def test_bench_sweep_projects_the_table_from_measured_rates(tmp_path, small_dataset):
+    from splt_bench.bench import bench_sweep
+
+    path = _write(tmp_path, f"""
+episodes = 4
+[[grid]]
+datasets = ["{small_dataset}"]
+kinds = ["bc"]
+seeds = [0, 1, 2]
+updates = 300
+agents = ["", "history=3"]
+""")
+    figures = bench_sweep(path, probe_updates=3, probe_episodes=2, workers=3)
+    (row,) = figures["kinds"]
+    assert (row["kind"], row["cells"], row["recipe_updates"]) == ("bc", 3, 300)
+    assert [s["agent_options"] for s in row["scores"]] == ["", "history=3"]
+    per_cell = (row["setup_s"] + 300 / row["train_updates_per_s"]
+                + sum(60 * 4 / s["episodes_per_min"] for s in row["scores"]))
+    # three cells on three workers: the table takes one cell's time
+    assert figures["projected_wall_s"] == pytest.approx(per_cell, rel=0.02, abs=2)
+    assert row["share_pct"] == 100.0 and figures["dominated_by"].startswith("bc")
+    assert not list(tmp_path.glob("**/checkpoints"))      # probes live in a temporary folder
