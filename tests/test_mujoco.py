@@ -195,10 +195,23 @@ def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
     assert "\n" not in str(e.value)
 
 
+# Shard 0's content sha256 by torch's CPU capability: MuJoCo data is the same bytes on one kind
+# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: the published
+# dataset's machine (native bf16); AVX2: a 2-core AMD EPYC, measured 2026-12-17.
+HALFCHEETAH_SHARD0 = {"AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"}
+
+
 def test_the_published_halfcheetah_medium_shard_regenerates(tmp_path):
-    """Shard 0 of datasets/halfcheetah-v1/medium-v1 regenerates from the committed oracle."""
+    """Shard 0 of datasets/halfcheetah-v1/medium-v1 regenerates from the committed oracle: the
+    published content on the publishing kind of CPU, the recorded content on the others."""
+    import torch
+
     from splt_bench.core.resources import datasets_dir
     from splt_bench.data.generate import GenerateConfig, _write_shard, generate_shard
+
+    capability = torch.backends.cpu.get_cpu_capability()
+    if capability not in ("AVX512", *HALFCHEETAH_SHARD0):
+        pytest.skip(f"no recorded halfcheetah shard for a {capability} CPU")
 
     published = json.loads((datasets_dir() / "halfcheetah-v1" / "medium-v1" /
                             "manifest.json").read_text())
@@ -207,4 +220,5 @@ def test_the_published_halfcheetah_medium_shard_regenerates(tmp_path):
     assert config.identity() == g          # same recipe, spec and oracle weights
     records, params = generate_shard(config, 0)
     shard = _write_shard(tmp_path, config, 0, records, params)
-    assert shard["content_sha256"] == published["shards"][0]["content_sha256"]
+    expected = HALFCHEETAH_SHARD0.get(capability, published["shards"][0]["content_sha256"])
+    assert shard["content_sha256"] == expected
