@@ -196,8 +196,9 @@ def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
 
 
 # Shard 0's content sha256 by torch's CPU capability: MuJoCo data is the same bytes on one kind
-# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: the published
-# dataset's machine (native bf16); AVX2: a 2-core AMD EPYC, measured 2026-12-17.
+# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: presumably the
+# publishing machine's (it computed bf16 natively), the published manifest's content; AVX2: a
+# 2-core AMD EPYC, measured 2026-12-17.
 HALFCHEETAH_SHARD0 = {"AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"}
 
 
