@@ -70,7 +70,7 @@ def bench_generate_nocrash(task_id: str = "nocrash-train-v2", shards: int = 2,
     config = GenerateConfig(task_id, 1, 0, per_shard)
     started, rows = time.perf_counter(), 0
     for index in range(shards):
-        records, _ = generate_shard(config, index, 1)
+        records, _ = generate_shard(config, index)
         rows += sum(r.length for r in records)
     shard_s = time.perf_counter() - started
     started = time.perf_counter()
@@ -111,7 +111,7 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
     groups: dict[tuple[str, str], list] = {}
     for cell in sweep.cells:
         groups.setdefault((cell.dataset, cell.kind), []).append(cell)
-    rows, cost, total_s = [], [], 0.0
+    rows, cost = [], []
     with tempfile.TemporaryDirectory() as tmp, tqdm(total=len(groups), unit="kind",
                                                     desc="bench sweep", dynamic_ncols=True) as bar:
         for (dataset, kind), cells in groups.items():
@@ -142,8 +142,8 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
                          "projected_train_s_per_cell": round(train_s),
                          "projected_score_s_per_cell": round(score_s)})
             cost.append(len(cells) * (train_s + score_s))
-            total_s += cost[-1]
             bar.update(1)
+    total_s = sum(cost)
     for row, spent in zip(rows, cost, strict=True):
         row["share_pct"] = round(100 * spent / max(total_s, 1e-9), 1)
     train_total = sum(r["cells"] * r["projected_train_s_per_cell"] for r in rows)

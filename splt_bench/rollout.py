@@ -372,7 +372,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
                in_process: bool = False) -> tuple[dict[int, EpisodeRecord], set[int]]:
     """``film`` maps the slots to render to their episode index for ``on_frame``."""
     n = len(seeds)
-    vec = make_vec(spec, n, in_process=True) if in_process else make_vec(spec, n)
+    vec = make_vec(spec, n, in_process)
 
     def shoot(live: np.ndarray, t: int) -> None:
         for slot, k in (film or {}).items():

@@ -77,7 +77,8 @@ class Scripted:
 
 @pytest.fixture
 def fake(monkeypatch, toy_spec):
-    monkeypatch.setattr(rollout, "make_vec", lambda task_id, n: FakeVec(toy_spec, n))
+    monkeypatch.setattr(rollout, "make_vec",
+                        lambda task_id, n, in_process=False: FakeVec(toy_spec, n))
     monkeypatch.setattr(rollout, "max_envs", lambda spec: None)
     return toy_spec
 

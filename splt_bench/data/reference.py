@@ -11,7 +11,6 @@ manifests never change their bytes). Evaluation seeds are never used.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -30,8 +29,6 @@ from splt_bench.tasks.spec import TaskSpec
 
 REFERENCE = "reference.json"
 EXPERT_EPISODES = 100
-
-
 CHUNK = 10      # tuning episodes per work item, where the episodes run one per process (SUMO)
 
 
@@ -50,13 +47,12 @@ def measure(spec: TaskSpec, episodes: int = EXPERT_EPISODES, executor: Executor 
                            "the expert return on")
     start = spec.seeds["tune"].start
     seeds = list(range(start, start + episodes))
-    if max_envs(spec) is None:
-        chunks = [seeds]
-        results: Iterator[list[float]] = iter([episode_returns(spec, "expert", seeds)])
+    if max_envs(spec) is None:                      # one batch, in this process
+        chunks, executor, workers = [seeds], LOCAL, 1
     else:
         chunks = [seeds[i:i + CHUNK] for i in range(0, len(seeds), CHUNK)]
-        results = ordered_map(executor, episode_returns,
-                              ((spec, "expert", chunk) for chunk in chunks), workers)
+    results = ordered_map(executor, episode_returns,
+                          ((spec, "expert", chunk) for chunk in chunks), workers)
     returns: list[float] = []
     with tqdm(total=episodes, unit="episode", desc=f"expert return {spec.id}",
               disable=not progress, dynamic_ncols=True) as bar:
