@@ -490,8 +490,12 @@ def train(
         help="task of the curve (default: the dataset's)")] = None,
     eval_agent: Annotated[str | None, typer.Option(
         help="agent options for the curve, k=v[:k=v] (e.g. target=0.85 for DT)")] = None,
+    model_options: Annotated[str | None, typer.Option(
+        "--model", help="model config fields over the task's and the recipe's, k=v[:k=v] "
+                        "(e.g. failure_weight=30 for SPLT)")] = None,
 ) -> None:
     """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
+    from splt_bench.agents.loader import check_ranges, parse_params
     from splt_bench.models.recipes import fit
 
     _positive("--updates", updates)
@@ -500,14 +504,14 @@ def train(
     _positive("--eval-episodes", eval_episodes)
     curve = None
     if eval_every is not None:
-        from splt_bench.agents.loader import check_ranges, parse_params
         from splt_bench.harness.curves import LearningCurve
 
         options = parse_params(eval_agent.split(":"), eval_agent) if eval_agent else {}
         check_ranges(options, eval_agent or "")
         curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
+    fields = parse_params(model_options.split(":"), model_options) if model_options else {}
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
-               curve, eval_every or 0)
+               curve, eval_every or 0, fields)
     logs = meta["final_logs"]
     if meta.get("already_trained"):
         out.print(f"{out_dir} already holds this {model} run ({meta['updates']} updates, final "
@@ -604,7 +608,9 @@ def tune_dt_target(
     out.print(f"best fraction: {report['best_fraction']:g} (use --agent {agent}:target="
               f"{report['best_fraction']:g})")
     if json_file is not None:
-        json_file.write_text(json.dumps(report, indent=2) + "\n")
+        from splt_bench.core.io import atomic_write_json
+
+        atomic_write_json(json_file, report)
 
 
 @tune_app.command("autopilot")
@@ -630,6 +636,40 @@ def tune_autopilot(
                       f"{row['collisions_per_km']:.3f}", f"{row['crashed_pct']:.1f}")
     out.print(table)
     out.print(f"best: autopilot:aggressiveness={report['best_aggressiveness']:g}")
+    if json_file is not None:
+        atomic_write_json(json_file, report)
+
+
+@tune_app.command("agents")
+@_errors
+def tune_agents(
+    agents: Annotated[list[str], typer.Argument(help="agent specs, as `score --agent` takes "
+                                                     "them; the first is the baseline")],
+    task: Annotated[str, typer.Option(help="task id")] = "brake-or-go-v1",
+    episodes: Annotated[int, typer.Option(help="tuning episodes per agent")] = 50,
+    workers: Annotated[int, typer.Option(help="processes per agent's scoring")] = 1,
+    progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+    json_file: Annotated[Path | None, typer.Option("--json", help="write the table here")]
+    = None,
+) -> None:
+    """Compare agents (model variants, planners) on the tuning seeds: the best by success rate,
+    then driving score. Choose with this, then score the choice on the evaluation seeds."""
+    from splt_bench.core.io import atomic_write_json
+    from splt_bench.harness.tune import tune_agents as run
+
+    _positive("--episodes", episodes)
+    _positive("--workers", workers)
+    report = run(task, agents, episodes, workers, progress)
+    table = Table("agent", "success %", "95 % CI", "driving score", "return", "collisions/km",
+                  title=f"{len(agents)} agents on {episodes} tuning seeds of {task}")
+    for row in report["rows"]:
+        low, high = row["success_ci95"]
+        table.add_row(row["agent"], f"{row['success_rate']:.1f}",
+                      "-" if low is None else f"{low:.0f}-{high:.0f}",
+                      f"{row['driving_score']:.1f}", f"{row['return']:.1f}",
+                      f"{row['collisions_per_km']:.3f}")
+    out.print(table)
+    out.print(f"best: {report['best_agent']}")
     if json_file is not None:
         atomic_write_json(json_file, report)
 

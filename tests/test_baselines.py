@@ -150,3 +150,20 @@ def test_tune_picks_the_best_target_on_tuning_seeds(checkpoints, monkeypatch):
     assert table["best_fraction"] == best["fraction"]
     direct = score("brake-or-go-v1", f"{folder}:target=1.0", 5, split="tune", progress=False)
     assert table["rows"][1]["return"] == direct["summary"]["return"]["mean"]
+
+
+def test_tune_agents_compares_on_tuning_seeds_and_ties_go_to_the_baseline():
+    from splt_bench.harness.tune import tune_agents
+
+    # going at full speed through a stochastic brake event crashes; the autopilot brakes
+    report = tune_agents("brake-or-go-v1", ["constant:action=1.0", "autopilot", "autopilot"],
+                         episodes=20)
+    rows = report["rows"]
+    assert report["seeds"] == "tune" and [r["agent"] for r in rows] == [
+        "constant:action=1.0", "autopilot", "autopilot"]
+    assert rows[0]["crashed_pct"] > 0 and rows[1]["success_rate"] > rows[0]["success_rate"]
+    assert rows[1] == rows[2] and report["best_row"] == 1
+    direct = score("brake-or-go-v1", "autopilot", 20, split="tune", progress=False)
+    assert rows[1]["success_rate"] == direct["summary"]["success_rate"]["mean"]
+    evaluation = score("brake-or-go-v1", "autopilot", 20, progress=False)
+    assert [e["seed"] for e in direct["episodes"]] != [e["seed"] for e in evaluation["episodes"]]

@@ -6,7 +6,7 @@ import pytest
 import torch
 
 from splt_bench.agents.splt_search import aggregate, candidate_grid, plan, select
-from splt_bench.core.errors import AgentSpecError
+from splt_bench.core.errors import AgentSpecError, SpltBenchError
 from splt_bench.data import load
 from splt_bench.harness.score import score
 from splt_bench.models import checkpoint
@@ -125,6 +125,55 @@ def test_rerunning_a_finished_run_keeps_it_and_other_settings_are_refused(small_
     assert (out / "model.safetensors").read_bytes() == weights
 
 
+def test_failure_weight_counts_failure_windows_as_if_repeated(small_dataset):
+    # c = 1 makes every latent sample the same and dropout 0 the rest deterministic, so a
+    # batch's loss is a function of its windows alone
+    dataset = load(small_dataset)
+    torch.manual_seed(0)
+    windows = {k: torch.as_tensor(v) for k, v in dataset.windows(10).items()}
+    failed = ((windows["terminals"] > 0) & (windows["rewards"] < 0)).any(1)
+    assert failed.any() and not failed.all()
+    pick = torch.cat([torch.nonzero(failed)[:2, 0], torch.nonzero(~failed)[:6, 0]])
+    batch = {k: v[pick] for k, v in windows.items()}
+    repeated = {k: torch.cat([v[:2]] * 3 + [v[2:]]) for k, v in batch.items()}
+
+    def logs(weight, b):
+        torch.manual_seed(0)
+        model = SPLT(SPLTConfig(**TINY, c=1, dropout=0.0, failure_weight=weight))
+        model.norm.set(dataset.stats())
+        return model.loss(b)[1]
+
+    weighted, plain = logs(3.0, batch), logs(1.0, repeated)
+    for head in ("reward", "value"):
+        assert weighted[head] == pytest.approx(plain[head], rel=1e-5)
+        assert weighted[head] != pytest.approx(logs(1.0, batch)[head], rel=1e-3)
+    assert weighted["obs"] == pytest.approx(logs(1.0, batch)["obs"], rel=1e-6)
+
+
+def test_model_fields_are_set_checked_and_part_of_a_runs_identity(small_dataset, tmp_path):
+    out = tmp_path / "run"
+    fit("splt", small_dataset, 0, out, updates=4, progress=False,
+        model_fields={"failure_weight": 3})
+    config = json.loads((out / "config.json").read_text())
+    assert config["model"]["failure_weight"] == 3.0
+    with pytest.raises(checkpoint.CheckpointError, match="another 'model' setting"):
+        fit("splt", small_dataset, 0, out, updates=4, progress=False)
+    # a config written before a field existed is the same run as that field's default
+    plain = tmp_path / "plain"
+    fit("splt", small_dataset, 0, plain, updates=4, progress=False)
+    config = json.loads((plain / "config.json").read_text())
+    del config["model"]["failure_weight"]
+    (plain / "config.json").write_text(json.dumps(config))
+    assert fit("splt", small_dataset, 0, plain, updates=4, progress=False)["already_trained"]
+    for fields, message in (({"nope": 1}, "'nope' is not a splt model config field"),
+                            ({"obs_dim": 3}, "'obs_dim' is not"),
+                            ({"n_w": 2.5}, "n_w = 2.5 should be of type int")):
+        with pytest.raises(SpltBenchError, match=message):
+            fit("splt", small_dataset, 0, tmp_path / "bad", updates=4, progress=False,
+                model_fields=fields)
+    assert not (tmp_path / "bad").exists()
+
+
 @pytest.fixture
 def saved_checkpoint(small_dataset, tmp_path):
     dataset = load(small_dataset)
@@ -182,12 +231,15 @@ def test_checkpoint_agent_through_the_harness(saved_checkpoint):
 
 @pytest.mark.slow
 def test_reference_checkpoint_reproduces_the_toy_result():
-    """The committed splt-toy-reference: within 1.0 of IDM(t)'s 78.6 with 100 % success (the
-    paper's 78.5 / 100 %), while the max planner (the paper's ablation) crashes."""
-    results = score("brake-or-go-v1", "splt-toy-reference", 100, progress=False)
+    """The committed splt-toy-reference on the first 25 evaluation seeds: every episode succeeds
+    and its mean return is within 1.0 of IDM(t)'s on the same seeds (on all 100: 78.3 against
+    78.6, the paper's 78.5 / 100 %, in leaderboard/results), while the max planner (the paper's
+    ablation) crashes. 25 seeds keep the test cheap; the max planner first crashes at the 5th."""
+    results = score("brake-or-go-v1", "splt-toy-reference", 25, progress=False)
+    idm_t = score("brake-or-go-v1", "autopilot:z_p=0.4", 25, progress=False)
     assert results["summary"]["success_rate"]["mean"] == 100.0
-    assert results["summary"]["return"]["mean"] >= 77.6
-    optimistic = score("brake-or-go-v1", "splt-toy-reference:planner=max", 100, progress=False)
+    assert results["summary"]["return"]["mean"] >= idm_t["summary"]["return"]["mean"] - 1.0
+    optimistic = score("brake-or-go-v1", "splt-toy-reference:planner=max", 25, progress=False)
     assert optimistic["summary"]["success_rate"]["mean"] < 100.0
     assert optimistic["summary"]["return"]["mean"] < results["summary"]["return"]["mean"]
 

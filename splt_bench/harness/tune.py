@@ -3,7 +3,8 @@
 ``tune_dt_target`` picks DT(t)'s return target, a fraction of the dataset's max return, as the
 paper did (toy grid 0.80, 0.81, ..., 0.90, 1.0), by mean return on the first tuning seeds.
 ``tune_autopilot`` picks a task's best oracle preset ("autopilot(t)") by success, then driving
-score, on the first tuning seeds.
+score, on the first tuning seeds. ``tune_agents`` compares any agents (model variants, planners)
+the same way, so an ablation is chosen before anything is scored on the evaluation seeds.
 """
 
 from __future__ import annotations
@@ -34,16 +35,37 @@ def tune_autopilot(task_id: str, grid: tuple[float, ...] = (0.0, 0.25, 0.5, 0.75
                    episodes: int = 40) -> dict[str, Any]:
     """Score ``autopilot:aggressiveness=g`` for each g of ``grid`` on the first ``episodes``
     tuning seeds; the best is the highest success rate, then driving score, then the lower g."""
-    rows = []
-    for g in grid:
-        results = score(task_id, f"autopilot:aggressiveness={g}", episodes, split="tune",
-                        progress=False)
-        s, eps = results["summary"], results["episodes"]
-        rows.append({"aggressiveness": g, "success_rate": s["success_rate"]["mean"],
-                     "driving_score": s["driving_score"]["mean"], "return": s["return"]["mean"],
-                     "collisions_per_km": s["collisions_per_km"]["mean"],
-                     "collisions_per_km_by_fault": s.get("collisions_per_km_by_fault", {}),
-                     "crashed_pct": 100.0 * sum(e["collisions"] > 0 for e in eps) / len(eps)})
+    rows = [{"aggressiveness": g, **_driving_row(score(
+        task_id, f"autopilot:aggressiveness={g}", episodes, split="tune", progress=False))}
+        for g in grid]
     best = max(rows, key=lambda r: (r["success_rate"], r["driving_score"], -r["aggressiveness"]))
     return {"task": task_id, "episodes": episodes, "seeds": "tune", "rows": rows,
             "best_aggressiveness": best["aggressiveness"]}
+
+
+def tune_agents(task_id: str, agents: list[str], episodes: int = 50, workers: int = 1,
+                progress: bool = False) -> dict[str, Any]:
+    """Score each agent spec on the first ``episodes`` tuning seeds. The best is the highest
+    success rate, then driving score; a tie goes to the earlier agent (list the baseline
+    first). Rows carry each agent's full config, so the choice can be traced."""
+    rows = []
+    for agent in agents:
+        results = score(task_id, agent, episodes, split="tune", workers=workers,
+                        progress=progress)
+        rows.append({"agent": agent, "label": results["agent"]["label"],
+                     "config": results["agent"]["config"],
+                     "success_ci95": [results["summary"]["success_rate"]["ci95_low"],
+                                      results["summary"]["success_rate"]["ci95_high"]],
+                     **_driving_row(results)})
+    best = max(range(len(rows)),
+               key=lambda i: (rows[i]["success_rate"], rows[i]["driving_score"], -i))
+    return {"task": task_id, "episodes": episodes, "seeds": "tune", "rows": rows,
+            "best_agent": rows[best]["agent"], "best_row": best}
+
+
+def _driving_row(results: dict[str, Any]) -> dict[str, Any]:
+    s, eps = results["summary"], results["episodes"]
+    return {"success_rate": s["success_rate"]["mean"], "driving_score": s["driving_score"]["mean"],
+            "return": s["return"]["mean"], "collisions_per_km": s["collisions_per_km"]["mean"],
+            "collisions_per_km_by_fault": s.get("collisions_per_km_by_fault", {}),
+            "crashed_pct": 100.0 * sum(e["collisions"] > 0 for e in eps) / len(eps)}

@@ -27,6 +27,26 @@ def model_config(kind: str, task_id: str, obs_dim: int, act_dim: int,
     return cfg_cls(obs_dim=obs_dim, act_dim=act_dim, **{**defaults, **overrides})
 
 
+def _checked_fields(kind: str, model_fields: dict[str, Any]) -> dict[str, Any]:
+    """User-set model config fields: known, settable, and of their default's type (an integer
+    is taken for a float)."""
+    _, cfg_cls = registry.kind(kind).classes()
+    known = {f.name: f.default for f in dataclasses.fields(cfg_cls)
+             if f.name not in ("obs_dim", "act_dim")}
+    checked = {}
+    for name, value in model_fields.items():
+        if name not in known:
+            raise SpltBenchError(f"--model: '{name}' is not a {kind} model config field one can "
+                                 f"set ({', '.join(sorted(known))})")
+        want = type(known[name])
+        if want is float and type(value) is int:
+            value = float(value)
+        if type(value) is not want:
+            raise SpltBenchError(f"--model: {name} = {value!r} should be of type {want.__name__}")
+        checked[name] = value
+    return checked
+
+
 def task_recipe(spec, kind: str, recipe: str, overrides: dict[str, Any], base: TrainConfig
                 ) -> tuple[dict[str, Any], TrainConfig]:
     """A recipe with the task's ``[recipes.<recipe>.<kind>]`` settings on top: TrainConfig
@@ -42,16 +62,18 @@ def task_recipe(spec, kind: str, recipe: str, overrides: dict[str, Any], base: T
 
 def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu",
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
-        progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0
-        ) -> dict[str, Any]:
+        progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0,
+        model_fields: dict[str, Any] | None = None) -> dict[str, Any]:
     """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
-    its metadata with ``already_trained`` (before the windows are built)."""
+    its metadata with ``already_trained`` (before the windows are built). ``model_fields``
+    override the model config (the task's ``[models.<kind>]`` values and the recipe's)."""
     from splt_bench.models.checkpoint import build
 
     overrides, base = registry.recipe(kind, recipe)
     dataset = load(dataset_path)
     spec = get_spec(dataset.task_id)
     overrides, base = task_recipe(spec, kind, recipe, overrides, base)
+    overrides = {**overrides, **_checked_fields(kind, model_fields or {})}
     changes: dict[str, Any] = {"seed": seed}
     if updates is not None:
         changes["updates"] = updates

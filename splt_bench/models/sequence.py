@@ -15,7 +15,8 @@ from splt_bench.models.tokens import StepTokens
 
 
 def masked_mse(pred: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-    """Mean over unmasked steps of the squared error summed over dims; (B, K, D) vs mask (B, K)."""
+    """Mean over unmasked steps of the squared error summed over dims; (B, K, D) vs mask (B, K).
+    A mask of non-negative weights gives the weighted mean."""
     per_step = ((pred.float() - target) ** 2).sum(-1)
     return (per_step * mask).sum() / mask.sum()
 

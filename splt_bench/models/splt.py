@@ -11,8 +11,9 @@ action, normalised by the dataset statistics):
 
 Each latent becomes one embedding added to every token of its decoder. Loss: 5 x action MSE +
 next-observation, reward and value MSEs (normalised units) + beta (KL_w + KL_pi) to the uniform
-prior, in bits. Per-task values (the reference configs per task
-family) are the tasks' ``[models.splt]`` tables.
+prior, in bits. ``failure_weight`` (default 1, the paper) re-weights the windows that hold a
+failure in the reward and value MSEs, as if they were drawn that many times more often.
+Per-task values (the reference configs per task family) are the tasks' ``[models.splt]`` tables.
 
 Difference from the reference code (documented): the encoders average over the unpadded tokens
 only; the reference also pools the zero padding past an episode's end.
@@ -42,6 +43,10 @@ class SPLTConfig(SequenceModelConfig):
     horizon: int = 5           # h, planning horizon in steps
     gamma: float = 0.99
     action_weight: float = 5.0
+    # Windows that hold a failure (a terminal step with a negative reward: a crash) count this
+    # many times in the world decoder's reward and value losses. 1 is the paper's loss; above 1
+    # is this suite's ablation (issue 15), for failures too rare for an MSE head to learn.
+    failure_weight: float = 1.0
 
     @property
     def block_size(self) -> int:
@@ -95,6 +100,9 @@ class SPLT(NormalisedModel):
         def mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
             return masked_mse(pred, target, mask)
 
+        failed = ((batch["terminals"] > 0) & (batch["rewards"] < 0)).any(1)    # (B,)
+        weighted = mask * (1.0 + (self.cfg.failure_weight - 1.0) * failed.float())[:, None]
+
         tokens_pi = self.policy_decoder.tokens.interleave(obs, act)
         h_pi = self.policy_decoder.hidden(tokens_pi, 0, self.policy_decoder.latent(z_pi))
         action_loss = mse(self.policy_decoder.read(h_pi[:, 0::2])["action"], act)
@@ -102,8 +110,9 @@ class SPLT(NormalisedModel):
         tokens_w = self.world_decoder.tokens.interleave(obs, act)
         h_w = self.world_decoder.hidden(tokens_w, 0, self.world_decoder.latent(z_w))
         out = self.world_decoder.read(h_w[:, 1::2])
-        obs_loss, reward_loss = mse(out["delta"], delta), mse(out["reward"], reward)
-        value_loss = mse(out["value"], value)
+        obs_loss = mse(out["delta"], delta)
+        reward_loss = masked_mse(out["reward"], reward, weighted)
+        value_loss = masked_mse(out["value"], value, weighted)
 
         kl_w, kl_pi = kl_to_uniform_bits(logits_w), kl_to_uniform_bits(logits_pi)
         loss = (self.cfg.action_weight * action_loss + obs_loss + reward_loss + value_loss

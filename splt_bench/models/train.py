@@ -13,7 +13,7 @@ import json
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import asdict
+from dataclasses import MISSING, asdict, fields
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +42,19 @@ def _resume_identity(cfg: TrainConfig) -> dict[str, Any]:
     return d
 
 
+def _run_identity(model: torch.nn.Module, cfg: TrainConfig) -> dict[str, Any]:
+    """What a training state must match to be resumed: the model config and the optimisation."""
+    return json.loads(json.dumps({"model": config_of(model), **_resume_identity(cfg)}))
+
+
+def _with_defaults(model: torch.nn.Module, stored: Any) -> Any:
+    """A stored model config with the fields added since it was written at their defaults."""
+    if not isinstance(stored, dict):
+        return stored
+    return json.loads(json.dumps(
+        {**{f.name: f.default for f in fields(model.cfg) if f.default is not MISSING}, **stored}))
+
+
 def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
                  meta: dict[str, Any]) -> dict[str, Any] | None:
     """The metadata of a finished run of these settings in ``out``; None when there is none.
@@ -59,7 +72,8 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
                                     "dataset": meta.get("dataset")}))
     done_train = {k: v for k, v in done_config.get("train", {}).items()
                   if k not in RUNTIME_ONLY}
-    found = {"kind": done_config.get("kind"), "model": done_config.get("model"),
+    found = {"kind": done_config.get("kind"),
+             "model": _with_defaults(model, done_config.get("model")),
              "train": done_train, "dataset": done_meta.get("dataset")}
     differing = [key for key in wanted if wanted[key] != found[key]]
     if differing:
@@ -104,7 +118,7 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
     latest = checkpoint.latest_training_state(out)
     if latest is not None:
         start, history = checkpoint.load_training_state(
-            latest, model, optimiser, sampler, kind, _resume_identity(cfg))
+            latest, model, optimiser, sampler, kind, _run_identity(model, cfg))
     model.train()
     bar = tqdm(total=cfg.updates, initial=start, desc=f"train {kind}", unit="upd",
                disable=not progress, dynamic_ncols=True)
@@ -134,7 +148,7 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
             _evaluate(evaluate, done, model, meta)
         if done % cfg.checkpoint_every == 0 and done < cfg.updates:
             checkpoint.save_training_state(out, done, model, optimiser, sampler, kind,
-                                           _resume_identity(cfg), history)
+                                           _run_identity(model, cfg), history)
     bar.close()
     model.eval()
     wall = time.perf_counter() - started
