@@ -383,6 +383,16 @@ def inspect(
                 pred.add_row(name.replace("_", " "), f"{p['mean']:.2f}",
                              f"{100 * p['caught']:.1f} %")
             out.print(pred)
+    planner = report.get("planner")
+    if planner is not None:
+        ranges = planner["policy_range"]
+        shares = " / ".join(f"{share:.2f}" for share in planner["worst_world_share"])
+        out.print(f"planner on {planner['contexts']} dataset contexts (h = {planner['horizon']}):"
+                  f" the max-min choice's worst world latent {shares}; R across world latents "
+                  f"{planner['world_range']:.2f}; across policy latents under min / mean / max "
+                  f"over worlds {ranges['min']:.2f} / {ranges['mean']:.2f} / {ranges['max']:.2f}"
+                  f"; max-min picks the best-mean policy in "
+                  f"{100 * planner['min_picks_best_mean']:.0f} %", highlight=False)
     if not report["trained_on_this_dataset"]:
         out.print("[yellow]note: the checkpoint was trained on another dataset[/yellow]")
     if out_dir is not None:

@@ -164,15 +164,17 @@ def test_rescore_brings_legacy_files_to_the_current_version(tmp_path, name):
     assert rescore(path) == (results, False)          # idempotent, bytes untouched
 
 
-def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path):
-    root = Path(__file__).resolve().parent.parent / "leaderboard"
+@pytest.mark.parametrize("folder", ["leaderboard",
+                                    "leaderboard/diagnostics/failure-weight/highway-leaderboard-v2"])
+def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path, folder):
+    root = Path(__file__).resolve().parent.parent / folder
     shutil.copytree(root / "results", tmp_path / "results")     # the page links results/...
     publish([tmp_path / "results"], tmp_path)
     for sub in ("tables", "plots"):
         for committed in sorted((root / sub).iterdir()):
             assert (tmp_path / sub / committed.name).read_bytes() == committed.read_bytes(), (
-                f"{committed} is stale: run `splt-bench leaderboard leaderboard/results "
-                "--out leaderboard`")
+                f"{committed} is stale: run `splt-bench leaderboard {folder}/results "
+                f"--out {folder}`")
     assert (tmp_path / "index.html").read_bytes() == (root / "index.html").read_bytes()
 
 

@@ -286,3 +286,35 @@ def test_inspect_reads_the_world_decoder_at_the_datas_failures(saved_checkpoint,
     assert all(0.0 <= v["caught"] <= 1.0 for v in p.values())
     calm = {k: v[~where.any(1)] for k, v in windows.items()}
     assert failure_report(model, calm) is None
+
+
+def test_planner_report_names_the_world_latent_max_min_hedges_against(saved_checkpoint,
+                                                                     small_dataset,
+                                                                     monkeypatch):
+    from splt_bench.agents import splt_search
+    from splt_bench.harness.health import planner_report
+    from splt_bench.models import checkpoint
+
+    model, _, _ = checkpoint.load(saved_checkpoint)
+    windows = load(small_dataset).windows(model.cfg.window, model.cfg.gamma)
+    real = planner_report(model.eval(), windows, contexts=16)
+    assert real["contexts"] == 16 and sum(real["worst_world_share"]) == pytest.approx(1.0)
+    assert len(real["worst_world_share"]) == model.cfg.c ** model.cfg.n_w
+    ranges = real["policy_range"]
+    assert min(ranges.values()) >= 0.0 and 0.0 <= real["min_picks_best_mean"] <= 1.0
+
+    # a world where latent 1 is a crash for every policy, worst for policy 0, and policy 0
+    # is the best on average: max-min always hedges against world 1 and never picks policy 0
+    def fake_plan(model, obs, act, horizon, *args, **kwargs):
+        c_w, c_pi = model.cfg.c ** model.cfg.n_w, model.cfg.c ** model.cfg.n_pi
+        R = torch.full((len(obs), c_w, c_pi), 10.0)
+        R[:, :, 0] = 20.0
+        R[:, 1, :] = -40.0
+        R[:, 1, 0] = -50.0
+        return None, None, R, {}
+
+    monkeypatch.setattr(splt_search, "plan", fake_plan)
+    report = planner_report(model, windows, contexts=8)
+    assert report["worst_world_share"][1] == 1.0 and report["min_picks_best_mean"] == 0.0
+    assert report["policy_range"]["min"] == pytest.approx(10.0)
+    assert report["world_range"] == pytest.approx(sum([70.0] + [50.0] * 7) / 8)

@@ -23,6 +23,15 @@ predicted value one step earlier, under the encoder's own latent and the mean / 
 world latents, against the realised figures. If even the own latent's prediction misses the
 penalty, the heads average the rare failures away; if the own latent predicts it but the min
 over latents does not, no world latent the planner enumerates stands for the failure.
+
+Planner (``planner``): the full plan (every policy x world latent, the model's own horizon)
+from up to ``PLANNER_CONTEXTS`` of the sampled windows' first ``history`` steps. Which world
+latent the max-min choice hedges against (``worst_world_share``: a world latent that is the
+worst in nearly every context makes min over worlds plan against it always); how far the
+policies' returns differ under each aggregate (``policy_range``: mean over contexts of max_i
+- min_i of min_j R_ij, mean_j R_ij and max_j R_ij; when min_j leaves the policies nearly equal,
+the max-min choice rests on small differences); and how often max-min picks the policy with the
+best mean over worlds (``min_picks_best_mean``).
 """
 
 from __future__ import annotations
@@ -42,6 +51,7 @@ from splt_bench.models.latents import enumerate_latents
 
 DEFAULT_WINDOWS = 2048
 BATCH = 256
+PLANNER_CONTEXTS = 512
 
 
 def _entropy_bits(p: torch.Tensor) -> torch.Tensor:
@@ -191,9 +201,40 @@ def inspect_checkpoint(folder: Path, dataset: Path, windows: int = DEFAULT_WINDO
     # every window with a failure step in it, up to the same number (failures are rare)
     failing = np.flatnonzero(failure_steps(every).any(1))[:windows]
     failures = failure_report(model, {k: v[failing] for k, v in every.items()})
+    planner = planner_report(model, {k: v[pick] for k, v in every.items()})
     return {"checkpoint": str(folder), "dataset": {"id": ds.dataset_id,
                                                    "manifest_sha256": ds.sha256},
-            "trained_on_this_dataset": trained == ds.sha256, **report, "failures": failures}
+            "trained_on_this_dataset": trained == ds.sha256, **report, "failures": failures,
+            "planner": planner}
+
+
+def planner_report(model, windows: dict[str, np.ndarray], contexts: int = PLANNER_CONTEXTS
+                   ) -> dict[str, Any] | None:
+    """What the max-min choice rests on, from dataset contexts (see the module docstring).
+    None when no window holds ``history`` valid steps."""
+    from splt_bench.agents.splt_search import plan, select
+
+    k = model.cfg.history
+    full = np.flatnonzero(windows["mask"][:, :k].all(1))[:contexts]
+    if not len(full):
+        return None
+    obs = torch.as_tensor(windows["observations"][full, :k])            # (N, k, obs_dim)
+    act = torch.as_tensor(windows["actions"][full, :k - 1])             # (N, k - 1, act_dim)
+    returns = []
+    with torch.no_grad():
+        for start in range(0, len(full), BATCH // 4):
+            sl = slice(start, start + BATCH // 4)
+            returns.append(plan(model, obs[sl], act[sl], model.cfg.horizon)[2])
+    R = torch.cat(returns)                                               # (N, C_w, C_pi)
+    best, _ = select(R, "min")
+    worst = R[torch.arange(len(R)), :, best].argmin(1)                   # (N,)
+    by = {"min": R.min(1).values, "mean": R.mean(1), "max": R.max(1).values}   # (N, C_pi) each
+    return {"contexts": len(R), "horizon": model.cfg.horizon,
+            "worst_world_share": torch.bincount(worst, minlength=R.shape[1]).div(len(R)).tolist(),
+            "policy_range": {how: float((v.max(1).values - v.min(1).values).mean())
+                             for how, v in by.items()},
+            "world_range": float((R.max(1).values - R.min(1).values).mean()),
+            "min_picks_best_mean": float((best == by["mean"].argmax(1)).float().mean())}
 
 
 def plot(report: dict[str, Any]) -> bytes:
