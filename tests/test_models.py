@@ -82,6 +82,11 @@ def test_model_contract(kind, small_dataset, toy_spec, tmp_path, monkeypatch):
     with pytest.raises(Interrupt):
         train(model, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
     assert checkpoint.latest_training_state(tmp_path / "resumed").name == "step-0000008"
+    # a model of another config (same weight shapes) does not resume it
+    other, windows = tiny(kind, dataset)
+    other.cfg = dataclasses.replace(other.cfg, gamma=other.cfg.gamma / 2)
+    with pytest.raises(checkpoint.CheckpointError, match="another config"):
+        train(other, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
     model, windows = tiny(kind, dataset)
     train(model, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
     resumed, _, _ = checkpoint.load(tmp_path / "resumed")
