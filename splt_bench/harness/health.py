@@ -48,6 +48,7 @@ from splt_bench.core.errors import SpltBenchError
 from splt_bench.data import load
 from splt_bench.models import checkpoint
 from splt_bench.models.latents import enumerate_latents
+from splt_bench.models.sequence import failure_steps
 
 DEFAULT_WINDOWS = 2048
 BATCH = 256
@@ -135,12 +136,6 @@ def inspect_splt(model, windows: dict[str, np.ndarray]) -> dict[str, Any]:
     }
 
 
-def failure_steps(windows: dict[str, np.ndarray]) -> np.ndarray:
-    """(W, K) bool: the windows' failure steps, terminal steps with a negative reward (a crash,
-    or another event that ends the episode with a penalty)."""
-    return (windows["terminals"] > 0) & (windows["rewards"] < 0) & (windows["mask"] > 0)
-
-
 @torch.inference_mode()
 def failure_report(model, windows: dict[str, np.ndarray]) -> dict[str, Any] | None:
     """Does the world decoder predict the penalty of the data's failures? At each failure step
@@ -197,11 +192,12 @@ def inspect_checkpoint(folder: Path, dataset: Path, windows: int = DEFAULT_WINDO
     pick = np.sort(np.random.default_rng(0).choice(len(every["mask"]),
                                                     min(windows, len(every["mask"])),
                                                     replace=False))
-    report = inspect_splt(model.eval(), {k: v[pick] for k, v in every.items()})
+    sampled = {k: v[pick] for k, v in every.items()}
+    report = inspect_splt(model.eval(), sampled)
     # every window with a failure step in it, up to the same number (failures are rare)
     failing = np.flatnonzero(failure_steps(every).any(1))[:windows]
     failures = failure_report(model, {k: v[failing] for k, v in every.items()})
-    planner = planner_report(model, {k: v[pick] for k, v in every.items()})
+    planner = planner_report(model, sampled)
     return {"checkpoint": str(folder), "dataset": {"id": ds.dataset_id,
                                                    "manifest_sha256": ds.sha256},
             "trained_on_this_dataset": trained == ds.sha256, **report, "failures": failures,

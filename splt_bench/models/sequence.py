@@ -14,6 +14,12 @@ from splt_bench.models.latents import LatentEmbedding
 from splt_bench.models.tokens import StepTokens
 
 
+def failure_steps(windows: dict[str, Any]) -> Any:
+    """(W, K) bool, of numpy arrays or tensors alike: the windows' failure steps, terminal steps
+    with a negative reward (a crash, or another event that ends the episode with a penalty)."""
+    return (windows["terminals"] > 0) & (windows["rewards"] < 0) & (windows["mask"] > 0)
+
+
 def masked_mse(pred: torch.Tensor, target: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     """Mean over unmasked steps of the squared error summed over dims; (B, K, D) vs mask (B, K).
     A mask of non-negative weights gives the weighted mean."""

@@ -28,7 +28,7 @@ from torch import nn
 
 from splt_bench.models.gpt import GPT, SequenceModelConfig, init_weights
 from splt_bench.models.latents import kl_to_uniform_bits, sample_straight_through
-from splt_bench.models.sequence import NormalisedModel, StepDecoder, masked_mse
+from splt_bench.models.sequence import NormalisedModel, StepDecoder, failure_steps, masked_mse
 from splt_bench.models.tokens import StepTokens
 
 
@@ -100,7 +100,7 @@ class SPLT(NormalisedModel):
         def mse(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
             return masked_mse(pred, target, mask)
 
-        failed = ((batch["terminals"] > 0) & (batch["rewards"] < 0)).any(1)    # (B,)
+        failed = failure_steps(batch).any(1)                                   # (B,)
         weighted = mask * (1.0 + (self.cfg.failure_weight - 1.0) * failed.float())[:, None]
 
         tokens_pi = self.policy_decoder.tokens.interleave(obs, act)
