@@ -393,6 +393,11 @@ def inspect(
                   f"over worlds {ranges['min']:.2f} / {ranges['mean']:.2f} / {ranges['max']:.2f}"
                   f"; max-min picks the best-mean policy in "
                   f"{100 * planner['min_picks_best_mean']:.0f} %", highlight=False)
+    pos = report["positions"]
+    if pos["untrained_plan_steps"]:
+        out.print(f"[yellow]note: the planner spans {pos['plan_steps']} steps (history + "
+                  f"horizon) but the model trained on {pos['window']}-step windows: the positions"
+                  f" of its last {pos['untrained_plan_steps']} steps were never trained[/yellow]")
     if not report["trained_on_this_dataset"]:
         out.print("[yellow]note: the checkpoint was trained on another dataset[/yellow]")
     if out_dir is not None:
@@ -523,6 +528,10 @@ def train(
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
                curve, eval_every or 0, fields)
     logs = meta["final_logs"]
+    if meta.get("untrained_plan_steps"):
+        out.print(f"[yellow]note: the planner's last {meta['untrained_plan_steps']} steps lie "
+                  "past the training window (--model window=): their positions are untrained"
+                  "[/yellow]")
     if meta.get("already_trained"):
         out.print(f"{out_dir} already holds this {model} run ({meta['updates']} updates, final "
                   f"loss {logs['loss']:.4f}); nothing to do")

@@ -5,7 +5,7 @@ import shutil
 import pytest
 import torch
 
-from splt_bench.agents.splt_search import aggregate, candidate_grid, plan, select
+from splt_bench.agents.splt_search import SPLTAgent, aggregate, candidate_grid, plan, select
 from splt_bench.core.errors import AgentSpecError, SpltBenchError
 from splt_bench.data import load
 from splt_bench.harness.score import score
@@ -172,6 +172,31 @@ def test_model_fields_are_set_checked_and_part_of_a_runs_identity(small_dataset,
             fit("splt", small_dataset, 0, tmp_path / "bad", updates=4, progress=False,
                 model_fields=fields)
     assert not (tmp_path / "bad").exists()
+
+
+def test_training_windows_cover_the_planners_history_and_horizon(small_dataset, tmp_path,
+                                                                  caplog):
+    # the toy's planner spans history 5 + horizon 5 = its 10-step window; horizon 8 spans 13
+    meta = fit("splt", small_dataset, 0, tmp_path / "h8", updates=2, progress=False,
+               model_fields={"horizon": 8})
+    model, config, _ = checkpoint.load(tmp_path / "h8")
+    assert config["model"]["window"] == 13 and "untrained_plan_steps" not in meta
+    trained = model.world_decoder.tokens.pos.detach()[0].norm(dim=-1)          # (2 x 13,)
+    assert bool((trained > 0).all())
+    # a window set explicitly is kept (how older checkpoints are reproduced), and said
+    meta = fit("splt", small_dataset, 0, tmp_path / "w10", updates=2, progress=False,
+               model_fields={"horizon": 8, "window": 10})
+    model, config, _ = checkpoint.load(tmp_path / "w10")
+    assert config["model"]["window"] == 10 and meta["untrained_plan_steps"] == 3
+    assert float(model.world_decoder.tokens.pos.detach()[0, 20:].norm()) == 0.0
+    with caplog.at_level("WARNING"):
+        SPLTAgent(model)
+    assert "positions of its last 3 steps were never trained" in caplog.text
+    from splt_bench.harness.health import positions_report
+
+    report = positions_report(model)
+    assert (report["plan_steps"], report["untrained_plan_steps"]) == (13, 3)
+    assert report["position_norm_past_window"]["world_decoder"] == [0.0, 0.0, 0.0]
 
 
 @pytest.fixture

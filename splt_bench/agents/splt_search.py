@@ -14,6 +14,7 @@ episodes scored together are planned in the same batch.
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Sequence
 from typing import Any
@@ -27,6 +28,8 @@ from splt_bench.models.latents import enumerate_latents, pair_indices
 from splt_bench.models.sequence import StepDecoder
 from splt_bench.models.splt import SPLT
 from splt_bench.tasks.spec import TaskSpec
+
+log = logging.getLogger(__name__)
 
 AGGREGATIONS = ("min", "max", "mean", "cvar:<alpha>")
 
@@ -207,6 +210,11 @@ class SPLTAgent:
         if 2 * (self.history + self.horizon) > model.cfg.block_size:
             raise ValueError(f"history {self.history} + horizon {self.horizon} exceed the "
                              f"model's block of {model.cfg.block_size // 2} steps")
+        if self.history + self.horizon > model.cfg.window:
+            log.warning("SPLT plans history %d + horizon %d steps, past its %d-step training "
+                        "window: the positions of its last %d steps were never trained",
+                        self.history, self.horizon, model.cfg.window,
+                        self.history + self.horizon - model.cfg.window)
         self.steps = StepHistory(0, 0)
         # R_ij: discounted rewards over the horizon plus the discounted value beyond it
         self.prediction_terms = PredictionTerms(model.cfg.gamma, self.horizon, bootstrap=True)

@@ -32,6 +32,11 @@ policies' returns differ under each aggregate (``policy_range``: mean over conte
 - min_i of min_j R_ij, mean_j R_ij and max_j R_ij; when min_j leaves the policies nearly equal,
 the max-min choice rests on small differences); and how often max-min picks the policy with the
 best mean over worlds (``min_picks_best_mean``).
+
+Positions (``positions``): the training window against the planner's ``history + horizon``
+steps. Learned positions past the window never get a gradient (their norm stays 0), so the plan's
+last steps run on untrained positions; ``train`` now trains on windows that cover the plan (see
+:func:`splt_bench.models.recipes.covering_window`).
 """
 
 from __future__ import annotations
@@ -201,7 +206,20 @@ def inspect_checkpoint(folder: Path, dataset: Path, windows: int = DEFAULT_WINDO
     return {"checkpoint": str(folder), "dataset": {"id": ds.dataset_id,
                                                    "manifest_sha256": ds.sha256},
             "trained_on_this_dataset": trained == ds.sha256, **report, "failures": failures,
-            "planner": planner}
+            "planner": planner, "positions": positions_report(model)}
+
+
+def positions_report(model) -> dict[str, Any]:
+    """The training window against what the planner spans; the norm of each decoder's learned
+    position embedding per step past the window (0: never trained)."""
+    cfg = model.cfg
+    past = {}
+    for name in ("policy_decoder", "world_decoder"):
+        pos = getattr(model, name).tokens.pos[0]                        # (block, E)
+        past[name] = [float(pos[2 * k:2 * k + 2].norm())
+                      for k in range(cfg.window, min(cfg.plan_steps, pos.shape[0] // 2))]
+    return {"window": cfg.window, "plan_steps": cfg.plan_steps,
+            "untrained_plan_steps": cfg.untrained_plan_steps, "position_norm_past_window": past}
 
 
 def planner_report(model, windows: dict[str, np.ndarray], contexts: int = PLANNER_CONTEXTS

@@ -27,6 +27,20 @@ def model_config(kind: str, task_id: str, obs_dim: int, act_dim: int,
     return cfg_cls(obs_dim=obs_dim, act_dim=act_dim, **{**defaults, **overrides})
 
 
+def covering_window(mcfg, explicit: bool):
+    """A config whose training windows cover what its agent reads at test time.
+
+    SPLT's planner feeds its decoders ``history + horizon`` steps (``plan_steps``), with learned
+    positions; positions past the training window never get a gradient, so a model trained on
+    shorter windows plans its last steps on untrained positions. Training therefore uses
+    ``window = max(window, history + horizon)`` unless ``--model window=`` sets it (how the
+    checkpoints trained before this rule are reproduced); ``train`` then says so."""
+    span = getattr(mcfg, "plan_steps", None)
+    if span is None or mcfg.window >= span or explicit:
+        return mcfg
+    return dataclasses.replace(mcfg, window=span)
+
+
 def _checked_fields(kind: str, model_fields: dict[str, Any]) -> dict[str, Any]:
     """User-set model config fields: known, settable, and of their default's type (an integer
     is taken for a float)."""
@@ -73,7 +87,8 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
     dataset = load(dataset_path)
     spec = get_spec(dataset.task_id)
     overrides, base = task_recipe(spec, kind, recipe, overrides, base)
-    overrides = {**overrides, **_checked_fields(kind, model_fields or {})}
+    user_fields = _checked_fields(kind, model_fields or {})
+    overrides = {**overrides, **user_fields}
     changes: dict[str, Any] = {"seed": seed}
     if updates is not None:
         changes["updates"] = updates
@@ -84,7 +99,8 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
     if threads is not None:
         changes["threads"] = threads
     cfg = dataclasses.replace(base, **changes)
-    mcfg = model_config(kind, spec.id, spec.obs_dim, spec.action_dim, overrides)
+    mcfg = covering_window(model_config(kind, spec.id, spec.obs_dim, spec.action_dim, overrides),
+                           "window" in user_fields)
     import torch
 
     torch.manual_seed(seed)
@@ -97,6 +113,8 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
             "training_seed": seed, "splt_bench_version": __version__,
             "torch_version": torch.__version__, "machine": platform.machine(),
             "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    if getattr(mcfg, "untrained_plan_steps", 0):
+        meta["untrained_plan_steps"] = mcfg.untrained_plan_steps
     done = finished_run(out, model, kind, cfg, meta)
     if done is not None:
         return {**done, "already_trained": True}

@@ -49,8 +49,18 @@ class SPLTConfig(SequenceModelConfig):
     failure_weight: float = 1.0
 
     @property
+    def plan_steps(self) -> int:
+        """Steps the planner's sequences span: ``history`` of context and ``horizon`` ahead."""
+        return self.history + self.horizon
+
+    @property
+    def untrained_plan_steps(self) -> int:
+        """Plan steps past the training window: their positions never received a gradient."""
+        return max(0, self.plan_steps - self.window)
+
+    @property
     def block_size(self) -> int:
-        return 2 * max(self.window, self.history + self.horizon)
+        return 2 * max(self.window, self.plan_steps)
 
 
 class Encoder(nn.Module):
