@@ -215,7 +215,7 @@ def positions_report(model) -> dict[str, Any]:
     cfg = model.cfg
     past = {}
     for name in ("policy_decoder", "world_decoder"):
-        pos = getattr(model, name).tokens.pos[0]                        # (block, E)
+        pos = getattr(model, name).tokens.pos.detach()[0]               # (block, E)
         past[name] = [float(pos[2 * k:2 * k + 2].norm())
                       for k in range(cfg.window, min(cfg.plan_steps, pos.shape[0] // 2))]
     return {"window": cfg.window, "plan_steps": cfg.plan_steps,
