@@ -210,11 +210,11 @@ class SPLTAgent:
         if 2 * (self.history + self.horizon) > model.cfg.block_size:
             raise ValueError(f"history {self.history} + horizon {self.horizon} exceed the "
                              f"model's block of {model.cfg.block_size // 2} steps")
-        if self.history + self.horizon > model.cfg.window:
+        untrained = self.history + self.horizon - model.cfg.window
+        if untrained > 0:
             log.warning("SPLT plans history %d + horizon %d steps, past its %d-step training "
                         "window: the positions of its last %d steps were never trained",
-                        self.history, self.horizon, model.cfg.window,
-                        self.history + self.horizon - model.cfg.window)
+                        self.history, self.horizon, model.cfg.window, untrained)
         self.steps = StepHistory(0, 0)
         # R_ij: discounted rewards over the horizon plus the discounted value beyond it
         self.prediction_terms = PredictionTerms(model.cfg.gamma, self.horizon, bootstrap=True)

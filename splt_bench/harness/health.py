@@ -216,8 +216,8 @@ def positions_report(model) -> dict[str, Any]:
     past = {}
     for name in ("policy_decoder", "world_decoder"):
         pos = getattr(model, name).tokens.pos.detach()[0]               # (block, E)
-        past[name] = [float(pos[2 * k:2 * k + 2].norm())
-                      for k in range(cfg.window, min(cfg.plan_steps, pos.shape[0] // 2))]
+        past[name] = [float(pos[2 * k:2 * k + 2].norm())                # block covers the plan
+                      for k in range(cfg.window, cfg.plan_steps)]
     return {"window": cfg.window, "plan_steps": cfg.plan_steps,
             "untrained_plan_steps": cfg.untrained_plan_steps, "position_norm_past_window": past}
 
