@@ -3,6 +3,7 @@ oracle and what the runner hands it."""
 
 import numpy as np
 import pytest
+from highway_env.road.lane import StraightLane
 from highway_env.road.road import RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
@@ -151,7 +152,7 @@ def test_the_v2_table_shows_ego_caused_collisions_per_km(spec):
     assert "ego_collisions_per_km" not in [c[0] for c in columns("highway-leaderboard-v1")]
 
 
-def test_fast_lanes_find_the_closest_lane_as_highway_env_does(spec):
+def test_fast_lanes_find_the_closest_lane_and_lane_frames_as_highway_env_does(spec):
     env = TaskHighwayEnv(spec)
     env.task_reset(0)
     network, lanes = env.road.network, env.road.straight
@@ -162,6 +163,9 @@ def test_fast_lanes_find_the_closest_lane_as_highway_env_does(spec):
         heading = None if rng.random() < 0.2 else float(rng.normal(0, 1.5))
         assert lanes.closest(position, heading) \
             == RoadNetwork.get_closest_lane_index(network, position, heading)
+        for lane in (network.get_lane(ix) for ix in lanes.lanes):   # each lane's own frame
+            assert lane.local_coordinates(position) \
+                == StraightLane.local_coordinates(lane, position)
 
 
 def test_the_reward_stops_paying_at_the_speed_limit(spec):

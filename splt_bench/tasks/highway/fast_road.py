@@ -11,9 +11,10 @@ every vehicle on the lane: O(N) per call, O(N^2) per frame) and in the pairwise 
 * Collisions: ``handle_collisions`` is called for exactly the pairs (in the stock order) whose
   centre distance can pass its own spherical pre-check; the others would return at once.
 * Lane geometry: on straight lanes along +x (the task's), a lane frame is two subtractions
-  (see :class:`StraightLanes`), for ``get_closest_lane_index`` (every vehicle, every frame) and
-  the per-lane projections (all vehicles at once). ``bench highway`` checks the whole world
-  against stock after every step.
+  (see :class:`StraightLanes`), for ``get_closest_lane_index`` (every vehicle, every frame), the
+  per-lane projections (all vehicles at once) and each lane's own ``local_coordinates`` (which
+  the vehicles' IDM, MOBIL and steering code calls several times a frame). ``bench highway``
+  checks the whole world against stock after every step.
 
 Only for single-segment roads (``neighbour_vehicles_connected_lanes`` off), which is what the
 task builds; anything else falls back to the stock code.
@@ -48,7 +49,18 @@ class StraightLanes:
                  for b, ls in ends.items() for i, lane in enumerate(ls)}
         along_x = all(type(lane) is StraightLane and lane.direction[0] == 1.0
                       and lane.direction[1] == 0.0 for lane in lanes.values())
-        return StraightLanes(lanes) if along_x else None
+        if not along_x:
+            return None
+        straight = StraightLanes(lanes)
+        straight.install(lanes)
+        return straight
+
+    def install(self, lanes: dict) -> None:
+        """Give each lane its two-subtraction ``local_coordinates`` (an instance attribute:
+        the class and every other network keep highway-env's own)."""
+        for index, lane in lanes.items():
+            sx, sy = self.lanes[index][:2]
+            lane.local_coordinates = _lane_frame(sx, sy)
 
     def longitudinal(self, lane_index, position) -> float:
         return float(position[0]) - self.lanes[lane_index][0]
@@ -66,6 +78,13 @@ class StraightLanes:
             if best is None or d < best:
                 best, best_index = d, index
         return best_index
+
+
+def _lane_frame(sx: float, sy: float):
+    """``StraightLane.local_coordinates`` of a lane along +x that starts at (sx, sy)."""
+    def local_coordinates(position) -> tuple[float, float]:
+        return float(position[0]) - sx, float(position[1]) - sy
+    return local_coordinates
 
 
 class FastRoad(Road):
