@@ -156,8 +156,8 @@ def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None 
             "dominated_by": f"{top['kind']} ({top['share_pct']} %)"}
 
 
-def _median_ms(fn, repeats: int) -> float:
-    for _ in range(3):
+def _median_ms(fn, repeats: int, warmup: int = 3) -> float:
+    for _ in range(warmup):
         fn()
     times = []
     for _ in range(repeats):
@@ -167,12 +167,13 @@ def _median_ms(fn, repeats: int) -> float:
     return float(np.median(times) * 1000)
 
 
-def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
+def bench_planner(repeats: int = 30, train_updates: int = 8, warmup: int = 3,
+                  batch: int = 100) -> dict[str, Any]:
     """SPLT decision latency (32 latent pairs, h 5, history 5), cached against naive recompute,
     for the ``cpu`` recipe's model (the shipped reference size), the paper's size, the ``cpu``
-    model planning 100 episodes in one batch (as when scoring) and at h 10 (``h10_``, the
-    MuJoCo tasks' horizon); and training throughput
-    of the ``cpu`` recipe's model in fp32 and bf16."""
+    model planning ``batch`` episodes (100) in one batch (as when scoring) and at h 10
+    (``h10_``, the MuJoCo tasks' horizon); and training throughput of the ``cpu`` recipe's model
+    in fp32 and bf16."""
     import torch
 
     from splt_bench.agents.splt_search import plan
@@ -187,16 +188,19 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
     figures: dict[str, Any] = {"torch_threads": torch.get_num_threads(),
                                "cpu_capability": torch.backends.cpu.get_cpu_capability(),
                                "native_bf16": native_bf16(), "candidates": 32,
-                               "horizon": 5, "history": 5}
-    many = (torch.randn(100, 5, 4) * 10, torch.randn(100, 4, 1))     # 100 episodes at once
+                               "horizon": 5, "history": 5, "batch_episodes": batch}
+    many = (torch.randn(batch, 5, 4) * 10, torch.randn(batch, 4, 1))  # 100 episodes at once
     h10 = {**cpu_overrides, "horizon": 10}           # the MuJoCo tasks' horizon
     for prefix, overrides, (o, a), n, h in (("", cpu_overrides, (obs, act), repeats, 5),
                                              ("paper_", {}, (obs, act), repeats, 5),
-                                             ("batch100_", cpu_overrides, many, 5, 5),
+                                             ("batch100_", cpu_overrides, many,
+                                              min(5, repeats), 5),
                                              ("h10_", h10, (obs, act), repeats, 10)):
         model = SPLT(SPLTConfig(**overrides)).eval()
-        cached = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=True), n)
-        naive = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=False), n)
+        cached = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=True), n,
+                            warmup)
+        naive = _median_ms(lambda m=model, o=o, a=a, h=h: plan(m, o, a, h, cached=False), n,
+                           warmup)
         figures.update({f"{prefix}cached_ms": round(cached, 2),
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})
@@ -207,7 +211,7 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
              "actions": torch.randn(batch_size, 10, 1),
              "next_observations": torch.randn(batch_size, 10, 4),
              "rewards": torch.randn(batch_size, 10), "values": torch.randn(batch_size, 10),
-             "mask": torch.ones(batch_size, 10)}
+             "terminals": torch.zeros(batch_size, 10), "mask": torch.ones(batch_size, 10)}
     optimiser = torch.optim.AdamW(model.parameters(), lr=1e-4)
     for name, bf16 in (("fp32", False), ("bf16", True)):
         def update(bf16=bf16):
@@ -216,7 +220,7 @@ def bench_planner(repeats: int = 30, train_updates: int = 8) -> dict[str, Any]:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-        ms = _median_ms(update, train_updates)
+        ms = _median_ms(update, train_updates, warmup)
         figures[f"train_samples_per_s_{name}"] = round(batch_size / (ms / 1000))
     return figures
 

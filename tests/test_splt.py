@@ -71,6 +71,17 @@ def test_cached_planner_equals_naive():
         torch.testing.assert_close(a1, a2, atol=1e-5, rtol=1e-5)
 
 
+def test_bench_planner_reports_latency_ratios_and_training_throughput():
+    from splt_bench.bench import bench_planner
+
+    figures = bench_planner(repeats=1, train_updates=1, warmup=0, batch=4)
+    for prefix in ("", "paper_", "batch100_", "h10_"):
+        cached, naive = figures[f"{prefix}cached_ms"], figures[f"{prefix}naive_ms"]
+        assert cached > 0 and naive > 0
+        assert figures[f"{prefix}ratio"] == pytest.approx(naive / cached, rel=0.05, abs=0.01)
+    assert figures["train_samples_per_s_fp32"] > 0 and figures["train_samples_per_s_bf16"] > 0
+
+
 def test_learning_rate_schedule_is_applied():
     cfg = TrainConfig(updates=100, lr=1e-3, warmup=10, schedule="cosine", min_lr_frac=0.1)
     assert cfg.lr_at(0) == pytest.approx(1e-4) and cfg.lr_at(9) == pytest.approx(1e-3)

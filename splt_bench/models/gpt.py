@@ -169,6 +169,10 @@ def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
                                           dropout_p=dropout)
 
 
+def _layer_norm(ln: nn.LayerNorm, x: torch.Tensor) -> torch.Tensor:
+    return F.layer_norm(x, ln.normalized_shape, ln.weight, ln.bias, ln.eps)
+
+
 class SelfAttention(nn.Module):
     def __init__(self, cfg: GPTConfig) -> None:
         super().__init__()
@@ -180,15 +184,17 @@ class SelfAttention(nn.Module):
 
     def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None = None,
                 layer: int = 0) -> torch.Tensor:
+        # the submodules' own functions on their parameters, called directly: the planner's
+        # small steps pay per Python call (same ops, same order, same random draws)
         B, T, E = x.shape
-        q, k, v = self.qkv(x).split(E, dim=2)
-        q, k, v = (t.view(B, T, self.n_head, E // self.n_head).transpose(1, 2) for t in (q, k, v))
-        if cache is not None:
+        q, k, v = F.linear(x, self.qkv.weight, self.qkv.bias).view(
+            B, T, 3, self.n_head, E // self.n_head).permute(2, 0, 3, 1, 4).unbind(0)
+        if cache is not None:                            # q, k, v: (B, H, T, E / H)
             y = cache.attend(layer, q, k, v, causal)
         else:
             y = attention(q, k, v, causal, self.dropout if self.training else 0.0)
-        y = y.transpose(1, 2).reshape(B, T, E)          # (B, T, E)
-        return self.resid_drop(self.proj(y))
+        y = F.linear(y.transpose(1, 2).reshape(B, T, E), self.proj.weight, self.proj.bias)
+        return F.dropout(y, self.resid_drop.p, True) if self.training else y   # (B, T, E)
 
 
 class Block(nn.Module):
@@ -200,8 +206,11 @@ class Block(nn.Module):
                                  nn.Linear(4 * cfg.n_embd, cfg.n_embd), nn.Dropout(cfg.dropout))
 
     def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None, layer: int):
-        x = x + self.attn(self.ln1(x), causal, cache, layer)
-        return x + self.mlp(self.ln2(x))
+        x = x + self.attn.forward(_layer_norm(self.ln1, x), causal, cache, layer)
+        fc, _, out, drop = self.mlp                      # Linear, GELU (exact), Linear, Dropout
+        y = F.linear(F.gelu(F.linear(_layer_norm(self.ln2, x), fc.weight, fc.bias)),
+                     out.weight, out.bias)
+        return x + (F.dropout(y, drop.p, True) if self.training else y)
 
 
 class GPT(nn.Module):
@@ -216,10 +225,11 @@ class GPT(nn.Module):
 
     def forward(self, x: torch.Tensor, causal: bool = True,
                 cache: KVCache | None = None) -> torch.Tensor:
-        x = self.drop(x)
+        if self.training:
+            x = F.dropout(x, self.drop.p, True)
         for i, block in enumerate(self.blocks):
-            x = block(x, causal, cache, i)
-        return self.ln_f(x)
+            x = block.forward(x, causal, cache, i)
+        return _layer_norm(self.ln_f, x)
 
     def new_cache(self) -> KVCache:
         return KVCache(self.cfg.n_layer, self.cfg.block_size)
