@@ -210,8 +210,10 @@ class NoCrashVec:
     """``num_envs`` NoCrash episodes in lockstep, one worker process each."""
 
     # the runner batches at most this many: more workers than cores still pays, because a
-    # batched agent decides for all of them in one call
-    max_envs: ClassVar[int] = 8
+    # batched agent decides for all of them in one call (SPLT on 25 test-town episodes: 8 at
+    # once 268 s, 25 at once 209 s, the same decisions; benchmarks/score-nocrash-splt-cap.json).
+    # 25 runs a 100-episode table in 4 full waves.
+    max_envs: ClassVar[int] = 25
 
     def __init__(self, spec: TaskSpec, num_envs: int, in_process: bool = False) -> None:
         if in_process and num_envs != 1:
