@@ -189,7 +189,7 @@ def bench_planner(repeats: int = 30, train_updates: int = 8, warmup: int = 3,
                                "cpu_capability": torch.backends.cpu.get_cpu_capability(),
                                "native_bf16": native_bf16(), "candidates": 32,
                                "horizon": 5, "history": 5, "batch_episodes": batch}
-    many = (torch.randn(batch, 5, 4) * 10, torch.randn(batch, 4, 1))  # 100 episodes at once
+    many = (torch.randn(batch, 5, 4) * 10, torch.randn(batch, 4, 1))  # episodes at once
     h10 = {**cpu_overrides, "horizon": 10}           # the MuJoCo tasks' horizon
     for prefix, overrides, (o, a), n, h in (("", cpu_overrides, (obs, act), repeats, 5),
                                              ("paper_", {}, (obs, act), repeats, 5),
