@@ -49,21 +49,15 @@ class StraightLanes:
                  for b, ls in ends.items() for i, lane in enumerate(ls)}
         along_x = all(type(lane) is StraightLane and lane.direction[0] == 1.0
                       and lane.direction[1] == 0.0 for lane in lanes.values())
-        if not along_x:
-            return None
-        straight = StraightLanes(lanes)
-        straight.install(lanes)
-        return straight
+        return StraightLanes(lanes) if along_x else None
 
-    def install(self, lanes: dict) -> None:
-        """Give each lane its two-subtraction ``local_coordinates`` (an instance attribute:
-        the class and every other network keep highway-env's own)."""
-        for index, lane in lanes.items():
-            sx, sy = self.lanes[index][:2]
-            lane.local_coordinates = _lane_frame(sx, sy)
-
-    def longitudinal(self, lane_index, position) -> float:
-        return float(position[0]) - self.lanes[lane_index][0]
+    def install(self, network) -> None:
+        """Answer ``network``'s closest-lane queries and give each of its lanes the
+        two-subtraction ``local_coordinates`` (instance attributes: the classes and every other
+        network keep highway-env's own)."""
+        network.get_closest_lane_index = self.closest
+        for index, (sx, sy, *_) in self.lanes.items():
+            network.get_lane(index).local_coordinates = _lane_frame(sx, sy)
 
     def closest(self, position, heading=None):
         """``RoadNetwork.get_closest_lane_index``: the first lane of least
@@ -96,7 +90,7 @@ class FastRoad(Road):
         self._others: tuple | None = None      # this frame's (non-landmark objects, positions)
         self.straight = StraightLanes.of(self.network)
         if self.straight is not None:
-            self.network.get_closest_lane_index = self.straight.closest
+            self.straight.install(self.network)
 
     def act(self) -> None:
         self._lanes, self._others = {}, None
@@ -156,8 +150,7 @@ class FastRoad(Road):
         if not lane_index:
             return None, None
         lane, entries = self._projections(lane_index)
-        s = lane.local_coordinates(vehicle.position)[0] if self.straight is None \
-            else self.straight.longitudinal(lane_index, vehicle.position)
+        s = lane.local_coordinates(vehicle.position)[0]
         s_front = s_rear = None
         v_front = v_rear = None
         for s_v, v in entries:
