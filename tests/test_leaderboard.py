@@ -1,3 +1,4 @@
+import hashlib
 import json
 import re
 import shutil
@@ -6,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from splt_bench.core.errors import ResultsError
+from splt_bench.core.resources import datasets_dir
 from splt_bench.harness.leaderboard import build_rows, collect, csv_text, markdown, publish
 from splt_bench.harness.rescore import rescore
 from splt_bench.harness.results import load_results
@@ -109,6 +111,27 @@ def test_runs_of_other_configurations_are_other_rows(results_dir, tmp_path):
     assert len(trained) == 2 and all(re.fullmatch(r"trained #[0-9a-f]{8}", r.label)
                                      for r in trained)
     assert sorted(len(r.runs) for r in trained) == [1, 3]
+
+
+def test_runs_on_data_that_is_not_the_published_bytes_say_so(tmp_path):
+    """Same agent and seeds, trained on the published dataset id: the regeneration whose
+    manifest differs is its own row, labelled with its sha; the published one is not."""
+    published = hashlib.sha256(
+        (datasets_dir() / "brake-or-go-v1/idm-mix-v1/manifest.json").read_bytes()).hexdigest()
+    for sha, name in [(published, "pub"), ("ab12cd34" + "0" * 56, "regen")]:
+        for seed in (0, 1):
+            score("brake-or-go-v1", f"autopilot:noise=0.{seed + 1}", 10, progress=False,
+                  out=tmp_path / "r" / f"{name}-s{seed}.json",
+                  overrides={"label": "bc", "training_seed": seed,
+                             "dataset": {"id": "brake-or-go-v1/idm-mix-v1",
+                                         "manifest_sha256": sha}})
+    rows = build_rows(collect([tmp_path / "r"]))["brake-or-go-v1"]
+    assert sorted(r.label for r in rows) == ["bc", "bc (data ab12cd34)"]
+    assert all(len(r.runs) == 2 for r in rows)
+    md = markdown("brake-or-go-v1", rows)
+    assert "| bc (data ab12cd34) |" in md and "is not the published one" in md
+    assert "is not the published one" not in markdown("brake-or-go-v1", [
+        r for r in rows if r.label == "bc"])
 
 
 def test_duplicate_training_seed_is_refused(results_dir, tmp_path):

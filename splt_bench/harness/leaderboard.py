@@ -33,8 +33,8 @@ from typing import Any
 import numpy as np
 
 from splt_bench.core.errors import ResultsError
-from splt_bench.core.io import atomic_write_bytes, dumps_json
-from splt_bench.core.resources import data_dir
+from splt_bench.core.io import atomic_write_bytes, dumps_json, sha256_file
+from splt_bench.core.resources import data_dir, datasets_dir
 from splt_bench.core.versions import SCORING_VERSION
 from splt_bench.harness.metrics import across_seeds
 from splt_bench.harness.results import load_results
@@ -219,6 +219,30 @@ def table_name(results: dict[str, Any]) -> str:
     return f"{task}.{recipe}"
 
 
+_DATA_ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v[0-9]+/[a-z0-9]+(?:-[a-z0-9]+)*-v[0-9]+$")
+
+
+@cache
+def published_manifest_sha(dataset_id: str) -> str | None:
+    """sha256 of ``datasets/<id>/manifest.json``, the published dataset of that id (None: not
+    published)."""
+    if not _DATA_ID.match(dataset_id):
+        return None
+    path = datasets_dir() / dataset_id / "manifest.json"
+    return sha256_file(path) if path.is_file() else None
+
+
+def data_tag(results: dict[str, Any]) -> str:
+    """' (data <sha8>)' where the runs were trained on a dataset of a published id whose
+    manifest is not the published one (a regeneration on another kind of CPU, say), so that
+    its row never reads as the published data's; '' otherwise."""
+    dataset = results["dataset"] or {}
+    sha, published = dataset.get("manifest_sha256"), None
+    if isinstance(dataset.get("id"), str) and isinstance(sha, str):
+        published = published_manifest_sha(dataset["id"])
+    return f" (data {sha[:8]})" if published is not None and sha != published else ""
+
+
 def build_rows(files: list[Path]) -> dict[str, list[Row]]:
     """table name (:func:`table_name`) -> rows sorted by the table's headline metric (best
     first), then label."""
@@ -236,7 +260,8 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
             raise ResultsError(f"{path}: {e}") from None
         key = group_key(results)
         options = "".join(f" @ {k}={v:g}" for k, v in sorted(results["task_options"].items()))
-        row = groups[task].setdefault(key, Row(results["agent"]["label"] + options, key, []))
+        label = results["agent"]["label"] + options + data_tag(results)
+        row = groups[task].setdefault(key, Row(label, key, []))
         if results["training_seed"] in row.seeds:
             other = row.paths[row.seeds.index(results["training_seed"])]
             raise ResultsError(f"{path}: same run as {other} (agent '{row.label}', training "
@@ -316,6 +341,11 @@ def markdown(task: str, rows: list[Row]) -> str:
              "Mean over evaluation episodes; with several training seeds, mean ± std across "
              "seeds. Per-km rates are pooled (total count / total km). (paper X) is the SPLT "
              "paper's number for the same method where it has one.", ""]
+    if any(data_tag(row.runs[0]) for row in rows):
+        lines[-2] += (" A label ending in (data XXXXXXXX) marks runs trained on data of a "
+                      "published dataset id whose manifest (sha256 XXXXXXXX...) is not the "
+                      "published one: a regeneration that came out different, never pooled "
+                      "with runs on the published bytes.")
     if info.get("note"):
         lines += [md_escape(info["note"]), ""]
     lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]

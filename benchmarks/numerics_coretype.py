@@ -1,0 +1,109 @@
+"""Does the NoCrash data depend on which OpenBLAS kernel numpy runs?
+
+    python benchmarks/numerics_coretype.py --json benchmarks/numerics-openblas-coretype.json
+
+OpenBLAS picks its kernels per CPU (numpy's ``show_config`` names the core); an AVX-512 machine
+gets ``SkylakeX``'s, an AVX2 one ``Haswell``'s. ``OPENBLAS_CORETYPE`` forces one, so one machine
+can run several. For each core this measures, in a fresh process: the two towns' route geometry
+(``x``, ``y``, ``heading`` of every route; the smoothing is a float64 ``np.convolve``, which runs
+BLAS ``ddot``), how many of its values differ from the default core's and by how much; and,
+with ``--shard0``, the first shard of ``nocrash-train-v2``'s published command (its file
+sha256 against the published manifest's, and the recorded expert return). numpy's AVX-512
+loops for ``sin``/``arctan``/``exp`` cannot be switched on where the CPU lacks AVX-512, so they
+are not measured here. Not shipped: a measurement behind the README's "Same bytes" paragraph.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from splt_bench.core.io import atomic_write_json
+
+ROOT = Path(__file__).resolve().parent.parent
+MANIFEST = ROOT / "datasets/nocrash-train-v2/autopilot-mix-v1/manifest.json"
+GEOMETRY = """
+import sys, numpy as np
+from splt_bench.tasks.nocrash.town import load_town
+out = {}
+for name in ("town01", "town02"):
+    for i, r in enumerate(load_town(name).routes):
+        for k in ("x", "y", "heading"):
+            out[f"{name}-{i}-{k}"] = np.asarray(getattr(r, k))
+np.savez(sys.argv[1], **out)
+"""
+
+
+def env_for(core: str | None) -> dict[str, str]:
+    env = dict(os.environ)
+    env.pop("OPENBLAS_CORETYPE", None)
+    if core:
+        env["OPENBLAS_CORETYPE"] = core
+    return env
+
+
+def geometry(core: str | None, folder: Path) -> dict[str, np.ndarray]:
+    path = folder / f"geometry-{core or 'default'}.npz"
+    subprocess.run([sys.executable, "-c", GEOMETRY, str(path)], env=env_for(core), check=True)
+    with np.load(path) as z:
+        return {k: z[k] for k in z.files}
+
+
+def shard0(core: str | None, folder: Path) -> dict[str, object]:
+    published = json.loads(MANIFEST.read_text())
+    first = published["shards"][0]
+    command = re.sub(r"--steps \d+", f"--steps {first['rows']}", published["command"]).split()
+    out = folder / f"shard0-{core or 'default'}"
+    exe = Path(sys.executable).parent / command[0]
+    subprocess.run([str(exe), *command[1:], "--out", str(out)], env=env_for(core), check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    made = json.loads((out / "manifest.json").read_text())
+    return {"sha256": made["shards"][0]["sha256"],
+            "published_bytes": made["shards"][0]["sha256"] == first["sha256"],
+            "expert_return": made["reference"]["expert_return"],
+            "published_expert_return": published["reference"]["expert_return"]}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cores", default="default,Haswell,SkylakeX,Prescott",
+                    help="OpenBLAS cores, comma-separated; default = OpenBLAS's own pick")
+    ap.add_argument("--shard0", default="default,SkylakeX",
+                    help="cores to generate the first shard with (about 2 min each)")
+    ap.add_argument("--json")
+    args = ap.parse_args()
+    flags = next((line.split(":", 1)[1].split() for line in
+                  Path("/proc/cpuinfo").read_text().splitlines() if line.startswith("flags")), [])
+    model = next((line.split(":", 1)[1].strip() for line in
+                  Path("/proc/cpuinfo").read_text().splitlines()
+                  if line.startswith("model name")), "")
+    report: dict[str, object] = {"what": __doc__.strip().splitlines()[0], "cpu": model,
+                                 "avx512f": "avx512f" in flags, "numpy": np.__version__,
+                                 "cores": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        base = geometry(None, folder)
+        for core in filter(None, args.cores.split(",")):
+            geo = geometry(None if core == "default" else core, folder)
+            diff = np.concatenate([np.abs(geo[k] - base[k]).ravel() for k in base])
+            report["cores"][core] = {
+                "route_values": int(diff.size), "differ_from_default": int((diff > 0).sum()),
+                "max_abs_difference": float(diff.max())}
+        for core in filter(None, args.shard0.split(",")):
+            entry = report["cores"].setdefault(core, {})
+            entry["shard0"] = shard0(None if core == "default" else core, folder)
+    print(json.dumps(report, indent=1))
+    if args.json:
+        atomic_write_json(Path(args.json), report)
+
+
+if __name__ == "__main__":
+    main()
