@@ -1,5 +1,7 @@
 """Where SPLT runs red lights on NoCrash: what its policy latents propose, and what it predicts.
 
+A BC or IQL checkpoint gets the same contexts, for comparison: its own action.
+
     python benchmarks/splt_red_light_probe.py CHECKPOINT --dataset data/nocrash-train-v2 \
         --json leaderboard/diagnostics/nocrash-test-v2/red-light-probe-splt-s0.json
 
@@ -38,6 +40,18 @@ def target_speed(action: np.ndarray, max_speed: float, brake_below: float) -> np
     """Target speed m/s of actions (..., 2); a full brake reads 0."""
     v = (action[..., 0] + 1) / 2 * max_speed
     return np.where(v < brake_below, 0.0, v)
+
+
+def probe_policy(model, windows: dict[str, np.ndarray], rows: np.ndarray, max_speed: float,
+                 brake_below: float) -> dict[str, object]:
+    """A context policy's (BC, IQL) action on the same contexts."""
+    k = model.cfg.history
+    context = {"observations": torch.as_tensor(windows["observations"][rows, :k]),
+               "actions": torch.as_tensor(windows["actions"][rows, :k - 1])}
+    speed = target_speed(np.clip(model.act(context).numpy(), -1.0, 1.0), max_speed,
+                         brake_below)
+    return {"contexts": len(rows), "policy_brakes_share": float((speed == 0).mean().round(3)),
+            "policy_target_speed_mean": round(float(speed.mean()), 2)}
 
 
 def probe(model, windows: dict[str, np.ndarray], rows: np.ndarray, max_speed: float,
@@ -103,12 +117,14 @@ def main() -> None:
     speed = now[:, spec.feature("speed")]
     data_speed = target_speed(windows["actions"][:, -1], p["max_speed"], p["full_brake_below"])
     rng = np.random.default_rng(0)
+    run = probe if hasattr(model, "policy_decoder") else probe_policy
     groups = {
         "red_light_near_data_brakes": full & (light < LIGHT_NEAR_M) & (speed > MOVING_MPS)
         & (data_speed == 0),
         "no_light_in_range": full & (light >= p["sensing_range_m"]) & (speed > MOVING_MPS)}
     report: dict[str, object] = {"checkpoint": args.checkpoint, "dataset": data.dataset_id,
-                                 "manifest_sha256": data.sha256, "horizon": model.cfg.horizon,
+                                 "manifest_sha256": data.sha256,
+                                 "horizon": getattr(model.cfg, "horizon", None),
                                  "history": model.cfg.history}
     for name, where in groups.items():
         rows = np.flatnonzero(where)
@@ -117,7 +133,7 @@ def main() -> None:
                         "data_brakes_share": float((data_speed[rows] == 0).mean().round(3)),
                         "data_target_speed_mean": float(data_speed[rows].mean().round(2)),
                         "ego_speed_mean": float(speed[rows].mean().round(2)),
-                        **probe(model, windows, rows, p["max_speed"], p["full_brake_below"])}
+                        **run(model, windows, rows, p["max_speed"], p["full_brake_below"])}
     print(json.dumps(report, indent=1))
     if args.json:
         atomic_write_json(Path(args.json), report)
