@@ -80,10 +80,10 @@ def main() -> None:
                     help="cores to generate the first shard with (about 2 min each)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    flags = next((line.split(":", 1)[1].split() for line in
-                  Path("/proc/cpuinfo").read_text().splitlines() if line.startswith("flags")), [])
-    model = next((line.split(":", 1)[1].strip() for line in
-                  Path("/proc/cpuinfo").read_text().splitlines()
+    cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
+    flags = next((line.split(":", 1)[1].split() for line in cpuinfo
+                  if line.startswith("flags")), [])
+    model = next((line.split(":", 1)[1].strip() for line in cpuinfo
                   if line.startswith("model name")), "")
     report: dict[str, object] = {"what": __doc__.strip().splitlines()[0], "cpu": model,
                                  "avx512f": "avx512f" in flags, "numpy": np.__version__,

@@ -1,4 +1,3 @@
-import hashlib
 import json
 import re
 import shutil
@@ -7,6 +6,7 @@ from pathlib import Path
 import pytest
 
 from splt_bench.core.errors import ResultsError
+from splt_bench.core.io import sha256_file
 from splt_bench.core.resources import datasets_dir
 from splt_bench.harness.leaderboard import build_rows, collect, csv_text, markdown, publish
 from splt_bench.harness.rescore import rescore
@@ -116,8 +116,7 @@ def test_runs_of_other_configurations_are_other_rows(results_dir, tmp_path):
 def test_runs_on_data_that_is_not_the_published_bytes_say_so(tmp_path):
     """Same agent and seeds, trained on the published dataset id: the regeneration whose
     manifest differs is its own row, labelled with its sha; the published one is not."""
-    published = hashlib.sha256(
-        (datasets_dir() / "brake-or-go-v1/idm-mix-v1/manifest.json").read_bytes()).hexdigest()
+    published = sha256_file(datasets_dir() / "brake-or-go-v1/idm-mix-v1/manifest.json")
     for sha, name in [(published, "pub"), ("ab12cd34" + "0" * 56, "regen")]:
         for seed in (0, 1):
             score("brake-or-go-v1", f"autopilot:noise=0.{seed + 1}", 10, progress=False,

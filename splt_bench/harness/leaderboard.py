@@ -219,14 +219,12 @@ def table_name(results: dict[str, Any]) -> str:
     return f"{task}.{recipe}"
 
 
-_DATA_ID = re.compile(r"^[a-z0-9]+(?:-[a-z0-9]+)*-v[0-9]+/[a-z0-9]+(?:-[a-z0-9]+)*-v[0-9]+$")
-
-
 @cache
 def published_manifest_sha(dataset_id: str) -> str | None:
     """sha256 of ``datasets/<id>/manifest.json``, the published dataset of that id (None: not
-    published)."""
-    if not _DATA_ID.match(dataset_id):
+    published, or not an id of the form ``<task>/<name>-vN``)."""
+    task, _, recipe = dataset_id.partition("/")
+    if not (_RECIPE.match(task) and _RECIPE.match(recipe)):
         return None
     path = datasets_dir() / dataset_id / "manifest.json"
     return sha256_file(path) if path.is_file() else None
