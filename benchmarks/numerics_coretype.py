@@ -1,6 +1,8 @@
-"""Does the NoCrash data depend on which OpenBLAS kernel numpy runs?
+"""Does the NoCrash data depend on which OpenBLAS kernel and which numpy SIMD loops run?
 
     python benchmarks/numerics_coretype.py --json benchmarks/numerics-openblas-coretype.json
+    python benchmarks/numerics_coretype.py --cores default,Haswell \\
+        --shard0 default,Haswell,no-avx512,Haswell+no-avx512 --json benchmarks/numerics-avx512.json
 
 OpenBLAS picks its kernels per CPU (numpy's ``show_config`` names the core); an AVX-512 machine
 gets ``SkylakeX``'s, an AVX2 one ``Haswell``'s. ``OPENBLAS_CORETYPE`` forces one, so one machine
@@ -8,9 +10,12 @@ can run several. For each core this measures, in a fresh process: the two towns'
 (``x``, ``y``, ``heading`` of every route; the smoothing is a float64 ``np.convolve``, which runs
 BLAS ``ddot``), how many of its values differ from the default core's and by how much; and,
 with ``--shard0``, the first shard of ``nocrash-train-v2``'s published command (its file
-sha256 against the published manifest's, and the recorded expert return). numpy's AVX-512
-loops for ``sin``/``arctan``/``exp`` cannot be switched on where the CPU lacks AVX-512, so they
-are not measured here. Not shipped: a measurement behind the README's "Same bytes" paragraph.
+sha256 against the published manifest's, and the recorded expert return). A configuration
+``CORE+no-avx512`` (or ``no-avx512`` alone) also switches off numpy's AVX-512 dispatch targets
+(``NPY_DISABLE_CPU_FEATURES``), whose float64 ``arctan``/``exp`` loops round differently from the
+AVX2 ones; the AVX-512 loops cannot be switched on where the CPU lacks them, so on an AVX2
+machine only the OpenBLAS half is measurable. The report also hashes those functions' outputs on a
+fixed grid per configuration. Not shipped: a measurement behind the README's "Same bytes" paragraph.
 """
 
 from __future__ import annotations
@@ -42,12 +47,34 @@ np.savez(sys.argv[1], **out)
 """
 
 
-def env_for(core: str | None) -> dict[str, str]:
+NO_AVX512 = "X86_V4 AVX512_ICL AVX512_SPR"   # numpy 2.4's AVX-512 dispatch targets on x86
+UFUNCS = """
+import hashlib, json, numpy as np
+x = np.linspace(-10.0, 10.0, 1_000_001) + 0.1234
+out = {f.__name__: hashlib.sha256(f(x).tobytes()).hexdigest()[:16]
+       for f in (np.sin, np.cos, np.arctan, np.exp, np.tanh)}
+out["arctan2"] = hashlib.sha256(np.arctan2(x, x[::-1]).tobytes()).hexdigest()[:16]
+print(json.dumps(out))
+"""
+
+
+def env_for(config: str | None) -> dict[str, str]:
+    """``CORE``, ``CORE+no-avx512`` or ``no-avx512``; None or ``default``: nothing forced."""
     env = dict(os.environ)
     env.pop("OPENBLAS_CORETYPE", None)
-    if core:
-        env["OPENBLAS_CORETYPE"] = core
+    env.pop("NPY_DISABLE_CPU_FEATURES", None)
+    for part in filter(None, (config or "").split("+")):
+        if part == "no-avx512":
+            env["NPY_DISABLE_CPU_FEATURES"] = NO_AVX512
+        elif part != "default":
+            env["OPENBLAS_CORETYPE"] = part
     return env
+
+
+def ufunc_hashes(config: str | None) -> dict[str, str]:
+    done = subprocess.run([sys.executable, "-c", UFUNCS], env=env_for(config), check=True,
+                          capture_output=True, text=True)
+    return json.loads(done.stdout)
 
 
 def geometry(core: str | None, folder: Path) -> dict[str, np.ndarray]:
@@ -87,7 +114,7 @@ def main() -> None:
                   if line.startswith("model name")), "")
     report: dict[str, object] = {"what": __doc__.strip().splitlines()[0], "cpu": model,
                                  "avx512f": "avx512f" in flags, "numpy": np.__version__,
-                                 "cores": {}}
+                                 "disable_avx512": NO_AVX512, "cores": {}}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         base = geometry(None, folder)
@@ -100,6 +127,8 @@ def main() -> None:
         for core in filter(None, args.shard0.split(",")):
             entry = report["cores"].setdefault(core, {})
             entry["shard0"] = shard0(None if core == "default" else core, folder)
+        for core in report["cores"]:
+            report["cores"][core]["ufunc_sha256"] = ufunc_hashes(core)
     print(json.dumps(report, indent=1))
     if args.json:
         atomic_write_json(Path(args.json), report)
