@@ -131,6 +131,14 @@ def test_the_nocrash_recipe_trains_the_papers_nocrash_iql(small_dataset, tmp_pat
         fit("iql", small_dataset, 0, tmp_path / "bad", recipe="nocrsh", progress=False)
 
 
+def test_the_nocrash_recipe_trains_bc_and_splt_for_their_curves_budget():
+    from splt_bench.models.registry import recipe
+
+    budgets = {k: recipe(k, "nocrash")[1].updates for k in ("bc", "splt", "dt", "tt")}
+    assert budgets == {"bc": 9000, "splt": 9000, "dt": 3000, "tt": 3000}
+    assert recipe("splt", "cpu")[1].updates == 3000       # the default recipe is unchanged
+
+
 @pytest.mark.parametrize("native, forced, expected", [(False, None, False), (True, None, True),
                                                      (False, True, True), (True, False, False)])
 def test_the_cpu_recipes_bf16_holds_where_the_cpu_computes_bf16(small_dataset, tmp_path,

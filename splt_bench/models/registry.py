@@ -21,9 +21,12 @@ Recipes:
   the 3,000-update ``cpu`` recipe (28 / 48 / 64 % success), and the 9,000-update run reached
   84-88 % by 3,000 of its updates and stayed there (``leaderboard/curves/README.md``). IQL uses
   the paper's NoCrash network and inverse temperature: 2 hidden layers of 256, ``temperature =
-  1/3``. The other kinds keep the ``cpu`` budget: no NoCrash v2 curve of theirs exists yet. The
-  v2 specs are frozen (their sha256 is in the published dataset's manifest), so this recipe
-  cannot live in their ``[recipes]`` table.
+  1/3``. SPLT also trains for 9,000 updates (since 2026-12-19; runs before then trained 3,000,
+  and their configs say so): on the tuning seeds its 9,000-update schedule scored 72 / 84 / 52 /
+  68 / 72 % from 3,000 updates on (published data; 72 / 68 % at 3,000 / 4,500 on a
+  regeneration), where the annealed 3,000-update model scored 16 %. DT and TT keep the ``cpu``
+  budget: no NoCrash v2 curve of theirs exists yet. The v2 specs are frozen (their sha256 is in
+  the published dataset's manifest), so this recipe cannot live in their ``[recipes]`` table.
 """
 
 from __future__ import annotations
@@ -54,15 +57,16 @@ class ModelKind:
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
 _CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
 _SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
-_NOCRASH_BC = dataclasses.replace(_CPU, updates=9000)
+_NOCRASH_9K = dataclasses.replace(_CPU, updates=9000)   # BC's and SPLT's NoCrash v2 curves
 _IQL_CPU = TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))
 _POLICY_AGENT = "splt_bench.agents.policy:from_checkpoint"
 
 KINDS: dict[str, ModelKind] = {
     "splt": ModelKind("splt_bench.models.splt:SPLT", "splt_bench.models.splt:SPLTConfig",
-                      "splt_bench.agents.splt_search:from_checkpoint", _SEQUENCE),
+                      "splt_bench.agents.splt_search:from_checkpoint",
+                      {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}),
     "bc": ModelKind("splt_bench.models.bc:BC", "splt_bench.models.bc:BCConfig",
-                    _POLICY_AGENT, {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_BC)}),
+                    _POLICY_AGENT, {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}),
     "dt": ModelKind("splt_bench.models.dt:DT", "splt_bench.models.dt:DTConfig",
                     "splt_bench.agents.policy:dt_from_checkpoint", _SEQUENCE),
     "tt": ModelKind("splt_bench.models.tt:TT", "splt_bench.models.tt:TTConfig",
