@@ -13,3 +13,19 @@ def test_committed_toy_diagnostics_regenerate_from_their_results():
     gap = {r["label"]: r["gap"]["mean"] for r in rows}
     # the planner that trusts the best world latent expects more than it gets; max-min less
     assert gap["splt:planner=max s0"] > 0 > gap["splt s0"]
+
+
+def test_every_committed_results_file_with_a_trace_reads_it():
+    """A results file names its trace (``<stem>.trace.parquet``, with its sha256); a copy under
+    another name would break ``diagnose`` on the committed leaderboard."""
+    import json
+
+    from splt_bench.harness.trace import read_trace
+
+    results = ROOT.parent / "results"
+    traced = [p for p in sorted(results.rglob("*.json"))
+              if "trace_file" in json.loads(p.read_text())]
+    assert traced
+    for path in traced:
+        columns = read_trace(path, json.loads(path.read_text()))
+        assert columns is not None and len(columns["episode"]) > 0, path
