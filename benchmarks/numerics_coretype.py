@@ -119,14 +119,14 @@ def main() -> None:
         folder = Path(tmp)
         base = geometry(None, folder)
         for core in filter(None, args.cores.split(",")):
-            geo = geometry(None if core == "default" else core, folder)
+            geo = geometry(core, folder)
             diff = np.concatenate([np.abs(geo[k] - base[k]).ravel() for k in base])
             report["cores"][core] = {
                 "route_values": int(diff.size), "differ_from_default": int((diff > 0).sum()),
                 "max_abs_difference": float(diff.max())}
         for core in filter(None, args.shard0.split(",")):
             entry = report["cores"].setdefault(core, {})
-            entry["shard0"] = shard0(None if core == "default" else core, folder)
+            entry["shard0"] = shard0(core, folder)
         for core in report["cores"]:
             report["cores"][core]["ufunc_sha256"] = ufunc_hashes(core)
     print(json.dumps(report, indent=1))

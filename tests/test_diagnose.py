@@ -22,10 +22,10 @@ def test_every_committed_results_file_with_a_trace_reads_it():
 
     from splt_bench.harness.trace import read_trace
 
-    results = ROOT.parent / "results"
-    traced = [p for p in sorted(results.rglob("*.json"))
-              if "trace_file" in json.loads(p.read_text())]
+    files = sorted((ROOT.parent / "results").rglob("*.json"))
+    loaded = {p: json.loads(p.read_text()) for p in files}
+    traced = {p: r for p, r in loaded.items() if "trace_file" in r}
     assert traced
-    for path in traced:
-        columns = read_trace(path, json.loads(path.read_text()))
+    for path, results in traced.items():
+        columns = read_trace(path, results)
         assert columns is not None and len(columns["episode"]) > 0, path

@@ -58,15 +58,15 @@ _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
 _CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
 _SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
 _NOCRASH_9K = dataclasses.replace(_CPU, updates=9000)   # BC's and SPLT's NoCrash v2 curves
+_SEQUENCE_9K = {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}
 _IQL_CPU = TrainConfig(updates=10_000, lr=3e-4, weight_decay=0.0, betas=(0.9, 0.999))
 _POLICY_AGENT = "splt_bench.agents.policy:from_checkpoint"
 
 KINDS: dict[str, ModelKind] = {
     "splt": ModelKind("splt_bench.models.splt:SPLT", "splt_bench.models.splt:SPLTConfig",
-                      "splt_bench.agents.splt_search:from_checkpoint",
-                      {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}),
+                      "splt_bench.agents.splt_search:from_checkpoint", _SEQUENCE_9K),
     "bc": ModelKind("splt_bench.models.bc:BC", "splt_bench.models.bc:BCConfig",
-                    _POLICY_AGENT, {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}),
+                    _POLICY_AGENT, _SEQUENCE_9K),
     "dt": ModelKind("splt_bench.models.dt:DT", "splt_bench.models.dt:DTConfig",
                     "splt_bench.agents.policy:dt_from_checkpoint", _SEQUENCE),
     "tt": ModelKind("splt_bench.models.tt:TT", "splt_bench.models.tt:TTConfig",
