@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from splt_bench.core.errors import UnknownTaskError
+from splt_bench.core.errors import OptionsError, UnknownTaskError
 from splt_bench.core.seeding import episode_streams
 from splt_bench.data.generate import generate
 from splt_bench.oracles.brake_or_go import idm_acceleration
@@ -410,34 +410,69 @@ class _TimedAgent:
 
 
 def bench_score(task_id: str, agent: str, episodes: int = 25, batch_size: int = 256,
-                isolate: bool = True) -> dict[str, Any]:
+                isolate: bool = True, workers: int = 1, compare: Path | None = None
+                ) -> dict[str, Any]:
     """Scoring throughput of an agent on a task's first ``episodes`` evaluation seeds, as
-    ``splt-bench score`` runs it, with the wall time split into the agent's decisions and the
-    rest (simulator workers, their pipes, the runner)."""
+    ``splt-bench score`` runs it. With one worker the wall time is split into the agent's
+    decisions and the rest (simulator workers, their pipes, the runner); with ``workers`` > 1
+    the seeds are fanned out as ``score --workers`` does and only the wall time is known.
+    ``compare``: a results file of the same agent on the same task; the figures then say how
+    many of its first ``episodes`` episodes this run reproduced exactly (every recorded field).
+    """
     import dataclasses
 
     from splt_bench.harness.isolation import load_agent
     from splt_bench.harness.score import score
 
     spec = get_spec(task_id)
-    loaded = load_agent(agent, spec, 30.0, isolate)
-    timed = _TimedAgent(loaded.agent)
+    reference = _reference_episodes(compare, task_id, episodes) if compare else None
+    timed = None
     started = time.perf_counter()
-    try:
-        results = score(task_id, dataclasses.replace(loaded, agent=timed), episodes,
-                        batch_size=batch_size, progress=False)
-    finally:
-        getattr(loaded.agent, "close", lambda: None)()
+    if workers > 1:
+        results = score(task_id, agent, episodes, batch_size=batch_size, progress=False,
+                        isolate=isolate, workers=workers)
+    else:
+        loaded = load_agent(agent, spec, 30.0, isolate)
+        timed = _TimedAgent(loaded.agent)
+        try:
+            results = score(task_id, dataclasses.replace(loaded, agent=timed), episodes,
+                            batch_size=batch_size, progress=False)
+        finally:
+            getattr(loaded.agent, "close", lambda: None)()
     wall = time.perf_counter() - started
     decisions = sum(e["length"] for e in results["episodes"])
-    return {"task": task_id, "agent": agent, "episodes": episodes,
-            "episodes_at_once": episodes_at_once(spec, batch_size),
-            "isolated": isolate, "wall_s": round(wall, 3),
-            "episodes_per_min": round(60 * episodes / wall, 2),
-            "decisions": decisions, "decisions_per_s": round(decisions / wall, 1),
+    per_worker = min(batch_size, -(-episodes // workers))
+    figures: dict[str, Any] = {
+        "task": task_id, "agent": agent, "episodes": episodes, "workers": workers,
+        "episodes_at_once": episodes_at_once(spec, per_worker),
+        "isolated": isolate, "wall_s": round(wall, 3),
+        "episodes_per_min": round(60 * episodes / wall, 2),
+        "decisions": decisions, "decisions_per_s": round(decisions / wall, 1),
+        "success_pct": results["summary"]["success_rate"]["mean"]}
+    if timed is not None:
+        figures.update({
             "agent_calls": timed.calls,
             "episodes_per_agent_call": round(decisions / max(timed.calls, 1), 2),
             "agent_ms_per_call": round(1e3 * timed.seconds / max(timed.calls, 1), 2),
             "agent_s": round(timed.seconds, 3), "rest_s": round(wall - timed.seconds, 3),
-            "agent_share": round(timed.seconds / wall, 3),
-            "minutes_per_100_episodes": round(100 * wall / episodes / 60, 2)}
+            "agent_share": round(timed.seconds / wall, 3)})
+    figures["minutes_per_100_episodes"] = round(100 * wall / episodes / 60, 2)
+    if reference is not None:
+        same = sum(a == b for a, b in zip(results["episodes"], reference, strict=True))
+        figures.update({"compared_with": str(compare), "episodes_identical": same})
+    return figures
+
+
+def _reference_episodes(path: Path, task_id: str, episodes: int) -> list[dict[str, Any]]:
+    """The first ``episodes`` episode records of a results file scored on the published
+    ``task_id`` (no task options), for :func:`bench_score`'s comparison."""
+    from splt_bench.harness.results import load_results
+
+    results = load_results(path)
+    if results["task"]["id"] != task_id or results.get("task_options"):
+        raise OptionsError(f"{path}: scored on {results['task']['id']} with options "
+                           f"{results.get('task_options') or {}}, not the published {task_id}")
+    if len(results["episodes"]) < episodes:
+        raise OptionsError(f"{path}: holds {len(results['episodes'])} episodes, fewer than "
+                           f"--episodes {episodes}")
+    return results["episodes"][:episodes]

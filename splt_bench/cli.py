@@ -583,6 +583,8 @@ def sweep_dial(
     out_dir: Annotated[Path, typer.Option("--out", help="folder for results, table and plot")]
     = Path("dial-sweep"),
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
+    workers: Annotated[int, typer.Option(help="score each point's seeds in this many local "
+                                              "processes, as `score --workers`")] = 1,
 ) -> None:
     """Score agents at each value of the task's stochasticity dial; plot success and
     collisions/km against it. Points already scored in --out are read, not scored again."""
@@ -590,7 +592,8 @@ def sweep_dial(
     from splt_bench.harness.sweep import sweep_dial as run
 
     _positive("--episodes", episodes)
-    report = run(task, agents, parse_values(values), out_dir, episodes, progress)
+    _positive("--workers", workers)
+    report = run(task, agents, parse_values(values), out_dir, episodes, progress, workers)
     out.print((out_dir / "dial-sweep.md").read_text(), highlight=False)
     out.print(f"{len(report['points'])} points; results, dial-sweep.md/json/png in {out_dir}")
 
@@ -785,12 +788,20 @@ def bench_score(
                           ] = 256,
     isolate: Annotated[bool, typer.Option(help="run the agent in a worker process, as "
                                                "`score` does")] = True,
+    workers: Annotated[int, typer.Option(help="fan the seeds out to this many local "
+                                              "processes, as `score --workers` does")] = 1,
+    compare: Annotated[Path | None, typer.Option(
+        help="a results file of the same agent on the task: count the episodes this run "
+             "reproduces exactly")] = None,
     json_file: JsonOut = None,
 ) -> None:
-    """Scoring throughput: episodes per minute for an agent on a task, agent time vs the rest."""
+    """Scoring throughput: episodes per minute for an agent on a task, agent time vs the rest
+    (one worker), and optionally whether a faster set-up gives the same episodes."""
     _positive("--episodes", episodes)
     _positive("--batch-size", batch_size)
-    _bench("bench_score", json_file, task, agent, episodes, batch_size, isolate)
+    _positive("--workers", workers)
+    _bench("bench_score", json_file, task, agent, episodes, batch_size, isolate, workers,
+           compare)
 
 
 @bench_app.command("isolation")

@@ -101,6 +101,19 @@ def test_sweep_dial_scores_every_point_and_plots(tmp_path):
     assert "brake_probability" in (tmp_path / "dial-sweep.md").read_text()
 
 
+def test_sweep_dial_fanned_out_gives_the_same_episodes(tmp_path):
+    agents, values = ["autopilot:z_p=0.4"], [0.0, 1.0]
+    one = sweep_dial("brake-or-go-v1", agents, values, tmp_path / "one", episodes=6,
+                     progress=False)
+    two = sweep_dial("brake-or-go-v1", agents, values, tmp_path / "two", episodes=6,
+                     progress=False, workers=2)
+    assert one["points"] == two["points"]
+    for path in (tmp_path / "one" / "results").rglob("*.json"):
+        fanned = tmp_path / "two" / path.relative_to(tmp_path / "one")
+        assert (json.loads(path.read_text())["episodes"]
+                == json.loads(fanned.read_text())["episodes"])
+
+
 def test_sweep_dial_keeps_scored_points_and_adds_agents(tmp_path):
     first = sweep_dial("brake-or-go-v1", ["constant:action=1.0"], [0.0, 1.0], tmp_path,
                        episodes=6, progress=False)

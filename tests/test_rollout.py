@@ -144,3 +144,19 @@ def test_bench_score_splits_the_wall_time_between_the_agent_and_the_rest():
     assert figures["agent_calls"] == max(lengths)          # the 4 episodes run in one batch
     assert 0 < figures["agent_s"] <= figures["wall_s"]
     assert figures["episodes_per_min"] > 0
+
+
+def test_bench_score_fans_out_and_counts_the_episodes_a_reference_file_shares(tmp_path):
+    from splt_bench.bench import bench_score
+    from splt_bench.core.errors import OptionsError
+    from splt_bench.harness.score import score
+
+    ref = tmp_path / "autopilot.json"
+    score("brake-or-go-v1", "autopilot", 5, out=ref, progress=False)
+    fanned = bench_score("brake-or-go-v1", "autopilot", episodes=4, workers=2, compare=ref)
+    assert fanned["workers"] == 2 and "agent_s" not in fanned    # no agent split across workers
+    assert fanned["episodes_identical"] == 4
+    other = bench_score("brake-or-go-v1", "constant:action=1.0", episodes=4, compare=ref)
+    assert other["episodes_identical"] < 4
+    with pytest.raises(OptionsError, match="fewer than"):
+        bench_score("brake-or-go-v1", "autopilot", episodes=6, compare=ref)

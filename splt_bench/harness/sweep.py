@@ -59,8 +59,10 @@ def _slug(agent: str) -> str:
 
 
 def sweep_dial(task_id: str, agents: list[str], values: list[float], out: Path,
-               episodes: int = 100, progress: bool = True) -> dict[str, Any]:
-    """Score each agent at each dial value; returns the aggregated points (also written)."""
+               episodes: int = 100, progress: bool = True, workers: int = 1
+               ) -> dict[str, Any]:
+    """Score each agent at each dial value; returns the aggregated points (also written).
+    ``workers`` > 1 fans each point's seeds out as ``score --workers`` does."""
     spec = get_spec(task_id)
     if spec.dial is None:
         raise OptionsError(f"{task_id} declares no stochasticity dial")
@@ -75,11 +77,12 @@ def sweep_dial(task_id: str, agents: list[str], values: list[float], out: Path,
             paths = {value: out / "results" / _slug(agent) / f"{spec.dial.name}-{value:g}.json"
                      for value in values}
             todo = [value for value, path in paths.items() if not _done(path)]
-            loaded = load_agent(agent, spec) if todo else None   # one worker, all its values
+            # one agent worker for all its values, unless each point fans out to its own
+            loaded = load_agent(agent, spec) if todo and workers == 1 else None
             for value, path in paths.items():
                 if value in todo:
-                    score(task_id, loaded, episodes, out=path, progress=False,
-                          task_options={spec.dial.name: value})
+                    score(task_id, loaded or agent, episodes, out=path, progress=False,
+                          task_options={spec.dial.name: value}, workers=workers)
                 files.append(path)
                 bar.update(1)
     finally:
