@@ -422,7 +422,7 @@ def bench_score(task_id: str, agent: str, episodes: int = 25, batch_size: int = 
     import dataclasses
 
     from splt_bench.harness.isolation import load_agent
-    from splt_bench.harness.score import score
+    from splt_bench.harness.score import chunk_size, score
 
     spec = get_spec(task_id)
     reference = _reference_episodes(compare, task_id, episodes) if compare else None
@@ -441,10 +441,9 @@ def bench_score(task_id: str, agent: str, episodes: int = 25, batch_size: int = 
             getattr(loaded.agent, "close", lambda: None)()
     wall = time.perf_counter() - started
     decisions = sum(e["length"] for e in results["episodes"])
-    per_worker = min(batch_size, -(-episodes // workers))
     figures: dict[str, Any] = {
         "task": task_id, "agent": agent, "episodes": episodes, "workers": workers,
-        "episodes_at_once": episodes_at_once(spec, per_worker),
+        "episodes_at_once": episodes_at_once(spec, chunk_size(episodes, batch_size, workers)),
         "isolated": isolate, "wall_s": round(wall, 3),
         "episodes_per_min": round(60 * episodes / wall, 2),
         "decisions": decisions, "decisions_per_s": round(decisions / wall, 1),

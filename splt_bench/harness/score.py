@@ -224,13 +224,19 @@ def score_chunk(task_id: str, task_options: dict[str, Any], agent: str, seeds: l
         _close(loaded)
 
 
+def chunk_size(seeds: int, batch_size: int, workers: int) -> int:
+    """Seeds per chunk when ``score`` fans ``seeds`` out to ``workers``: equal chunks of at
+    most ``batch_size``."""
+    return min(batch_size, math.ceil(seeds / workers))
+
+
 def _fan_out(spec: TaskSpec, agent: str, seeds: list[int], batch_size: int,
              step_timeout: float, isolate: bool, memory_gb: float | None, executor: Executor,
              workers: int, on_done, on_record) -> list[EpisodeRecord]:
     head, sep, rest = agent.partition(":")
     if is_checkpoint_folder(head):    # the same folder from any worker's working directory
         agent = str(Path(head).resolve()) + sep + rest
-    size = min(batch_size, math.ceil(len(seeds) / workers))
+    size = chunk_size(len(seeds), batch_size, workers)
     chunks = [seeds[i:i + size] for i in range(0, len(seeds), size)]
     items = ((spec.id, dict(spec.options), agent, chunk, batch_size, step_timeout, isolate,
               memory_gb) for chunk in chunks)
