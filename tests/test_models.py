@@ -131,6 +131,36 @@ def test_the_nocrash_recipe_trains_the_papers_nocrash_iql(small_dataset, tmp_pat
         fit("iql", small_dataset, 0, tmp_path / "bad", recipe="nocrsh", progress=False)
 
 
+def test_iql_return_range_scales_rewards_as_iqls_d4rl_rule(small_dataset, tmp_path):
+    import json
+
+    from splt_bench.models.iql import IQL, IQLConfig
+    from splt_bench.models.recipes import fit
+
+    fit("iql", small_dataset, 0, tmp_path / "iql", updates=2, progress=False,
+        model_fields={"return_range": 1000})
+    model = json.loads((tmp_path / "iql" / "config.json").read_text())["model"]
+    returns = np.asarray(load(small_dataset).episode_table.column("return"))
+    assert model["reward_scale"] == pytest.approx(1000 / (returns.max() - returns.min()))
+
+    # the scale acts as rewards multiplied by it: the same loss as the raw model on scaled data
+    torch.manual_seed(0)
+    scaled = IQL(IQLConfig(hidden=8, layers=1, reward_scale=3.0))
+    raw = IQL(IQLConfig(hidden=8, layers=1))
+    raw.load_state_dict(scaled.state_dict())
+    g = torch.Generator().manual_seed(1)
+    batch = {"observations": torch.randn(5, 1, 4, generator=g),
+             "actions": torch.randn(5, 1, 1, generator=g),
+             "next_observations": torch.randn(5, 1, 4, generator=g),
+             "rewards": torch.randn(5, 1, generator=g), "terminals": torch.zeros(5, 1)}
+    torch.manual_seed(2)
+    a = scaled.loss(batch)[0]
+    torch.manual_seed(2)
+    b = raw.loss({**batch, "rewards": batch["rewards"] * 3.0})[0]
+    assert torch.allclose(a, b)
+    assert not torch.allclose(a, raw.loss(batch)[0])
+
+
 def test_the_nocrash_recipe_trains_bc_and_splt_for_their_curves_budget():
     from splt_bench.models.registry import recipe
 

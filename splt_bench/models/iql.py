@@ -6,7 +6,8 @@ regression (tau 0.7) on the target twin-Q minimum; Q towards r + gamma (1 - term
 the actor by advantage-weighted regression with weight min(exp(A / temperature), 100); then a
 soft update (5e-3) of the target Qs. Toy values: 3 hidden layers of 256, temperature 10
 (the SPLT reference code's IQL baseline). Single transitions; only crashes (``terminated``)
-stop bootstrapping, where the reference also cut at timeouts.
+stop bootstrapping, where the reference also cut at timeouts. ``return_range`` applies IQL's
+D4RL locomotion reward scaling (off by default: the SPLT reference's IQL trains on raw rewards).
 """
 
 from __future__ import annotations
@@ -34,6 +35,11 @@ class IQLConfig:
     target_tau: float = 5e-3
     window: int = 1
     history: int = 1
+    # IQL's D4RL locomotion rule (its code's ``normalize``): > 0 scales the rewards so that the
+    # dataset's episode returns span this range (IQL uses 1000); ``train`` then sets
+    # ``reward_scale = return_range / (max return - min return)``. 0 keeps the raw rewards.
+    return_range: float = 0.0
+    reward_scale: float = 1.0      # rewards are multiplied by this in the Q target
 
 
 def mlp(inputs: int, hidden: int, layers: int, outputs: int) -> nn.Sequential:
@@ -65,7 +71,7 @@ class IQL(NormalisedModel):
         s = self.norm.norm("obs", batch["observations"][:, 0])
         a = self.norm.norm("act", batch["actions"][:, 0])
         s2 = self.norm.norm("obs", batch["next_observations"][:, 0])
-        r, done = batch["rewards"][:, 0], batch["terminals"][:, 0]
+        r, done = batch["rewards"][:, 0] * cfg.reward_scale, batch["terminals"][:, 0]
         sa = torch.cat([s, a], dim=-1)
         with torch.no_grad():
             q_target = torch.minimum(self.q1_target(sa), self.q2_target(sa))[:, 0]

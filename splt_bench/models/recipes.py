@@ -41,6 +41,19 @@ def covering_window(mcfg, explicit: bool):
     return dataclasses.replace(mcfg, window=span)
 
 
+def return_range_scaled(mcfg, returns: np.ndarray, dataset_path: Path):
+    """A config with ``reward_scale`` set from the data where it asks for a ``return_range``
+    (IQL's D4RL rule: rewards x range / (max - min episode return))."""
+    target = getattr(mcfg, "return_range", 0.0)
+    if not target:
+        return mcfg
+    spread = float(returns.max() - returns.min()) if len(returns) else 0.0
+    if not spread > 0.0:
+        raise SpltBenchError(f"{dataset_path}: return_range = {target} needs episodes of "
+                             "different returns (all have the same)")
+    return dataclasses.replace(mcfg, reward_scale=target / spread)
+
+
 def _checked_fields(kind: str, model_fields: dict[str, Any]) -> dict[str, Any]:
     """User-set model config fields: known, settable, and of their default's type (an integer
     is taken for a float)."""
@@ -103,9 +116,10 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
                            "window" in user_fields)
     import torch
 
+    returns = np.asarray(dataset.episode_table.column("return"))
+    mcfg = return_range_scaled(mcfg, returns, dataset_path)
     torch.manual_seed(seed)
     model = build(kind, dataclasses.asdict(mcfg), kind)
-    returns = np.asarray(dataset.episode_table.column("return"))
     meta = {"kind": kind, "recipe": recipe, "task_id": spec.id, "task_sha256": spec.sha256,
             "dataset": {"id": dataset.dataset_id, "manifest_sha256": dataset.sha256,
                         "path": str(dataset_path)},
