@@ -113,6 +113,24 @@ def test_runs_of_other_configurations_are_other_rows(results_dir, tmp_path):
     assert sorted(len(r.runs) for r in trained) == [1, 3]
 
 
+def test_a_config_field_added_later_at_its_default_is_the_same_row():
+    """An older checkpoint's config lacks the fields its kind gained since; at their defaults
+    it is the configuration a new run has (as a checkpoint loads), else another row."""
+    from splt_bench.harness.leaderboard import group_key
+
+    def run(**model):
+        config = {"kind": "iql", "model": {"hidden": 256, "layers": 2, **model},
+                  "train": {"seed": 0, "threads": 1}}
+        return {"agent": {"config": config, "source": "checkpoint", "name": "iql",
+                          "label": "iql", "label_source": "splt-bench", "params": {}},
+                "task": "halfcheetah-v1", "task_options": {}, "dataset": None,
+                "eval_seeds": [0, 1], "seed_split": "eval"}
+
+    old = group_key(run())
+    assert group_key(run(return_range=0.0, reward_scale=1.0)) == old
+    assert group_key(run(return_range=1000.0, reward_scale=0.18)) != old
+
+
 def test_runs_on_data_that_is_not_the_published_bytes_say_so(tmp_path):
     """Same agent and seeds, trained on the published dataset id: the regeneration whose
     manifest differs is its own row, labelled with its sha; the published one is not."""

@@ -38,7 +38,8 @@ from splt_bench.core.resources import data_dir, datasets_dir
 from splt_bench.core.versions import SCORING_VERSION
 from splt_bench.harness.metrics import across_seeds
 from splt_bench.harness.results import load_results
-from splt_bench.models.config import RUNTIME_ONLY
+from splt_bench.models.config import RUNTIME_ONLY, with_defaults
+from splt_bench.models.registry import KINDS
 
 COLUMNS = (  # (summary key, header, decimals)
     ("return", "Return", 1),
@@ -119,6 +120,9 @@ def group_key(results: dict[str, Any]) -> str:
     user-labelled agent, the label stands for its parameters and config)."""
     agent = results["agent"]
     config = dict(agent["config"])
+    if config.get("kind") in KINDS and isinstance(config.get("model"), dict):
+        # a field a kind gained later, at its default, is the configuration an older run had
+        config["model"] = with_defaults(KINDS[config["kind"]].classes()[1], config["model"])
     if isinstance(config.get("train"), dict):
         config["train"] = {k: v for k, v in config["train"].items()
                            if k not in (*RUNTIME_ONLY, "seed")}

@@ -2,12 +2,22 @@
 
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field, fields
 from typing import Any
 
 # training settings that do not change the weights: ignored by resume checks and run grouping
 RUNTIME_ONLY = ("checkpoint_every", "threads")
+
+
+def with_defaults(cfg_cls: type, stored: Any) -> Any:
+    """A stored model config (JSON) with the fields ``cfg_cls`` gained since it was written at
+    their defaults: how a checkpoint loads, so an older run of one configuration is the same."""
+    if not isinstance(stored, dict):
+        return stored
+    return json.loads(json.dumps(
+        {**{f.name: f.default for f in fields(cfg_cls) if f.default is not MISSING}, **stored}))
 
 
 @dataclass

@@ -13,7 +13,7 @@ import json
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import MISSING, asdict, fields
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -24,7 +24,7 @@ from tqdm import tqdm
 from splt_bench.core.io import read_json
 from splt_bench.models import checkpoint
 from splt_bench.models.checkpoint import config_of
-from splt_bench.models.config import RUNTIME_ONLY, TrainConfig
+from splt_bench.models.config import RUNTIME_ONLY, TrainConfig, with_defaults
 from splt_bench.models.gpt import param_groups
 
 
@@ -47,14 +47,6 @@ def _run_identity(model: torch.nn.Module, cfg: TrainConfig) -> dict[str, Any]:
     return json.loads(json.dumps({"model": config_of(model), **_resume_identity(cfg)}))
 
 
-def _with_defaults(model: torch.nn.Module, stored: Any) -> Any:
-    """A stored model config with the fields added since it was written at their defaults."""
-    if not isinstance(stored, dict):
-        return stored
-    return json.loads(json.dumps(
-        {**{f.name: f.default for f in fields(model.cfg) if f.default is not MISSING}, **stored}))
-
-
 def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
                  meta: dict[str, Any]) -> dict[str, Any] | None:
     """The metadata of a finished run of these settings in ``out``; None when there is none.
@@ -73,7 +65,7 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
     done_train = {k: v for k, v in done_config.get("train", {}).items()
                   if k not in RUNTIME_ONLY}
     found = {"kind": done_config.get("kind"),
-             "model": _with_defaults(model, done_config.get("model")),
+             "model": with_defaults(type(model.cfg), done_config.get("model")),
              "train": done_train, "dataset": done_meta.get("dataset")}
     differing = [key for key in wanted if wanted[key] != found[key]]
     if differing:
