@@ -17,7 +17,7 @@ from splt_bench.tasks import get_spec
 from splt_bench.tasks.registry import make_vec
 from splt_bench.tasks.spec import load_spec
 
-TASKS = ("halfcheetah-v1", "hopper-v1", "walker2d-v1")
+TASKS = ("halfcheetah-v1", "hopper-v1", "hopper-v2", "walker2d-v1")
 
 
 def fake_actors(root: Path, task: str, scale: dict[str, float]) -> None:
@@ -196,14 +196,17 @@ def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
 
 
 # Shard 0's content sha256 by torch's CPU capability: MuJoCo data is the same bytes on one kind
-# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: presumably the
-# publishing machine's (it computed bf16 natively), the published manifest's content; AVX2: a
-# 2-core AMD EPYC, measured 2026-12-17.
-HALFCHEETAH_SHARD0 = {"AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"}
+# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: the publishing
+# machines' (they computed bf16 natively), the published manifest's content; AVX2: a 2-core AMD
+# EPYC, measured 2026-12-17 (halfcheetah only: hopper-v2's data were published later).
+SHARD0 = {"halfcheetah-v1/medium-v1": {
+    "AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"},
+    "hopper-v2/medium-v1": {}}
 
 
-def test_the_published_halfcheetah_medium_shard_regenerates(tmp_path):
-    """Shard 0 of datasets/halfcheetah-v1/medium-v1 regenerates from the committed oracle: the
+@pytest.mark.parametrize("dataset", sorted(SHARD0))
+def test_a_published_control_shard_regenerates(tmp_path, dataset):
+    """Shard 0 of a published control dataset regenerates from the committed oracle: the
     published content on the publishing kind of CPU, the recorded content on the others."""
     import torch
 
@@ -211,15 +214,14 @@ def test_the_published_halfcheetah_medium_shard_regenerates(tmp_path):
     from splt_bench.data.generate import GenerateConfig, _write_shard, generate_shard
 
     capability = torch.backends.cpu.get_cpu_capability()
-    if capability not in ("AVX512", *HALFCHEETAH_SHARD0):
-        pytest.skip(f"no recorded halfcheetah shard for a {capability} CPU")
+    if capability not in ("AVX512", *SHARD0[dataset]):
+        pytest.skip(f"no recorded {dataset} shard for a {capability} CPU")
 
-    published = json.loads((datasets_dir() / "halfcheetah-v1" / "medium-v1" /
-                            "manifest.json").read_text())
+    published = json.loads((datasets_dir() / dataset / "manifest.json").read_text())
     g = published["generator"]
     config = GenerateConfig(g["task_id"], g["steps"], g["seed"], g["episodes_per_shard"])
     assert config.identity() == g          # same recipe, spec and oracle weights
     records, params = generate_shard(config, 0)
     shard = _write_shard(tmp_path, config, 0, records, params)
-    expected = HALFCHEETAH_SHARD0.get(capability, published["shards"][0]["content_sha256"])
+    expected = SHARD0[dataset].get(capability, published["shards"][0]["content_sha256"])
     assert shard["content_sha256"] == expected
