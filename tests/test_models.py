@@ -181,3 +181,29 @@ def test_the_cpu_recipes_bf16_holds_where_the_cpu_computes_bf16(small_dataset, t
     monkeypatch.setattr(recipes, "native_bf16", lambda: native)
     recipes.fit("bc", small_dataset, 0, tmp_path / "bc", updates=2, bf16=forced, progress=False)
     assert json.loads((tmp_path / "bc" / "config.json").read_text())["train"]["bf16"] is expected
+
+
+def test_a_second_training_into_a_folder_in_use_is_refused_in_one_line(small_dataset, tmp_path):
+    """Two processes training into one --out would mix their checkpoints: the second is refused
+    while the first holds the folder, and the folder works again once it is released."""
+    import subprocess
+    import sys
+
+    from splt_bench.models.recipes import fit
+
+    out = tmp_path / "bc"
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time\nfrom splt_bench.core.io import exclusive\n"
+         f"with exclusive({str(out)!r}, 'training run'):\n"
+         "    print('held', flush=True)\n    time.sleep(60)\n"],
+        stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(SpltBenchError, match="another process is writing") as e:
+            fit("bc", small_dataset, 0, out, updates=2, progress=False)
+        assert "\n" not in str(e.value) and not (out / "model.safetensors").exists()
+    finally:
+        holder.kill()
+        holder.wait()
+    fit("bc", small_dataset, 0, out, updates=2, progress=False)
+    assert (out / "model.safetensors").exists()

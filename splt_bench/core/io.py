@@ -6,7 +6,8 @@ import hashlib
 import json
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -75,3 +76,29 @@ def read_json(path: Path, what: str = "JSON file") -> Any:
         raise SpltBenchError(f"{path}: {what} not found") from None
     except json.JSONDecodeError as e:
         raise SpltBenchError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
+
+
+LOCK = ".lock"
+
+
+@contextmanager
+def exclusive(folder: Path, what: str) -> Iterator[None]:
+    """Hold ``folder/.lock`` (an OS file lock, released when the process ends, however it ends)
+    while writing ``folder``: a second process that would write the same folder at the same
+    time gets one line instead of mixing its files into the first one's."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        import fcntl
+    except ImportError:                     # pragma: no cover - not POSIX: no lock
+        yield
+        return
+    with open(folder / LOCK, "a") as handle:
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            from splt_bench.core.errors import SpltBenchError
+
+            raise SpltBenchError(f"{folder}: another process is writing this {what} now; wait "
+                                 "for it to finish or choose another --out") from None
+        yield

@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.io import exclusive
 from splt_bench.core.versions import __version__
 from splt_bench.data import load
 from splt_bench.models import registry
@@ -129,12 +130,13 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
             "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     if getattr(mcfg, "untrained_plan_steps", 0):
         meta["untrained_plan_steps"] = mcfg.untrained_plan_steps
-    done = finished_run(out, model, kind, cfg, meta)
-    if done is not None:
-        return {**done, "already_trained": True}
-    windows = dataset.windows(mcfg.window, mcfg.gamma)
-    if kind == "tt":
-        model.fit_discretiser(windows)
-    else:
-        model.norm.set(dataset.stats(mcfg.gamma))
-    return train(model, kind, windows, cfg, out, meta, progress, evaluate, eval_every)
+    with exclusive(out, "training run"):
+        done = finished_run(out, model, kind, cfg, meta)
+        if done is not None:
+            return {**done, "already_trained": True}
+        windows = dataset.windows(mcfg.window, mcfg.gamma)
+        if kind == "tt":
+            model.fit_discretiser(windows)
+        else:
+            model.norm.set(dataset.stats(mcfg.gamma))
+        return train(model, kind, windows, cfg, out, meta, progress, evaluate, eval_every)
