@@ -93,7 +93,8 @@ CONTROL_BOARD = {"headline": ["normalized_score", "return"], "columns": ["length
 
 def task_board(task: str) -> dict[str, Any]:
     """A table's board.toml entry; tables without one get the driving headline, or on control
-    tasks (``<task>`` or ``<task>.<dataset>``) the control columns."""
+    tasks (``<task>`` or ``<task>.<dataset>``) board.toml's ``[control]`` entry (by default the
+    control columns)."""
     from splt_bench.core.errors import UnknownTaskError
     from splt_bench.tasks.registry import get_spec
 
@@ -104,7 +105,9 @@ def task_board(task: str) -> dict[str, Any]:
         control = get_spec(task.partition(".")[0]).is_control
     except UnknownTaskError:
         control = False
-    return dict(CONTROL_BOARD) if control else {"headline": ["driving_score"]}
+    if control:
+        return dict(board().get("control", CONTROL_BOARD))
+    return {"headline": ["driving_score"]}
 
 
 def paper_value(task: str, label: str, key: str) -> tuple[str, str] | None:
