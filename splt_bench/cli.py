@@ -675,21 +675,31 @@ def tune_agents(
     = None,
 ) -> None:
     """Compare agents (model variants, planners) on the tuning seeds: the best by success rate,
-    then driving score. Choose with this, then score the choice on the evaluation seeds."""
+    then driving score (a control task: by return). Choose with this, then score the choice on
+    the evaluation seeds."""
     from splt_bench.core.io import atomic_write_json
     from splt_bench.harness.tune import tune_agents as run
 
     _positive("--episodes", episodes)
     _positive("--workers", workers)
     report = run(task, agents, episodes, workers, progress)
-    table = Table("agent", "success %", "95 % CI", "driving score", "return", "collisions/km",
-                  title=f"{len(agents)} agents on {episodes} tuning seeds of {task}")
-    for row in report["rows"]:
-        low, high = row["success_ci95"]
-        table.add_row(row["agent"], f"{row['success_rate']:.1f}",
-                      "-" if low is None else f"{low:.0f}-{high:.0f}",
-                      f"{row['driving_score']:.1f}", f"{row['return']:.1f}",
-                      f"{row['collisions_per_km']:.3f}")
+    title = f"{len(agents)} agents on {episodes} tuning seeds of {task}"
+    if report["ranked_by"] == "return":            # a control task: no success or infractions
+        table = Table("agent", "return", "95 % CI", "normalised score", "length", title=title)
+        for row in report["rows"]:
+            low, high = row["return_ci95"]
+            table.add_row(row["agent"], f"{row['return']:.1f}",
+                          "-" if low is None else f"{low:.0f}-{high:.0f}",
+                          f"{row['normalized_score']:.1f}", f"{row['length']:.0f}")
+    else:
+        table = Table("agent", "success %", "95 % CI", "driving score", "return",
+                      "collisions/km", title=title)
+        for row in report["rows"]:
+            low, high = row["success_ci95"]
+            table.add_row(row["agent"], f"{row['success_rate']:.1f}",
+                          "-" if low is None else f"{low:.0f}-{high:.0f}",
+                          f"{row['driving_score']:.1f}", f"{row['return']:.1f}",
+                          f"{row['collisions_per_km']:.3f}")
     out.print(table)
     out.print(f"best: {report['best_agent']}")
     if json_file is not None:

@@ -237,3 +237,16 @@ def test_splt1_results_are_read_by_upgrading_in_memory(tmp_path):
     edited.write_text(json.dumps(old))
     with pytest.raises(ResultsError, match="field 'summary.return' disagrees"):
         load_results(edited)
+
+
+def test_every_version_of_a_control_task_shows_the_d4rl_numbers_of_its_environment():
+    from splt_bench.harness.leaderboard import paper_value
+
+    for task in ("hopper-v1", "hopper-v2"):
+        for dataset in ("medium-v1", "medium-v2"):
+            assert paper_value(f"{task}.{dataset}", "bc", "normalized_score")[0] == "63.9"
+        assert paper_value(f"{task}.medium-expert-v1", "splt", "normalized_score")[0] == \
+            "104.8 ± 2.6"
+    assert paper_value("halfcheetah-v1.medium-v1", "bc", "normalized_score")[0] == "43.1"
+    assert paper_value("hopper-v2.medium-v1", "my-agent", "normalized_score") is None
+    assert paper_value("brake-or-go-v1", "splt", "return")[0] == "78.5 ± 0.2"

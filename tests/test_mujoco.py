@@ -225,3 +225,16 @@ def test_a_published_control_shard_regenerates(tmp_path, dataset):
     shard = _write_shard(tmp_path, config, 0, records, params)
     expected = SHARD0[dataset].get(capability, published["shards"][0]["content_sha256"])
     assert shard["content_sha256"] == expected
+
+
+def test_tune_agents_ranks_control_agents_by_return():
+    from splt_bench.harness.tune import tune_agents
+
+    # the committed expert oracle runs forward; a zero action does not move the cheetah
+    agents = ["constant:action=0,0,0,0,0,0", "autopilot:level=expert"]
+    report = tune_agents("halfcheetah-v1", agents, episodes=2)
+    zero, expert = report["rows"]
+    assert report["ranked_by"] == "return" and report["best_row"] == 1
+    assert expert["return"] > zero["return"] + 1000
+    assert expert["normalized_score"] > zero["normalized_score"]
+    assert zero["return_ci95"][0] <= zero["return"] <= zero["return_ci95"][1]

@@ -111,11 +111,21 @@ def task_board(task: str) -> dict[str, Any]:
 
 
 def paper_value(task: str, label: str, key: str) -> tuple[str, str] | None:
-    """(value as printed, source) of the paper's number for a row label, if it has one."""
-    for entry in board().get("paper", {}).get(task, []):
+    """(value as printed, source) of the paper's number for a row label, if it has one. A
+    control table ``<task>.<dataset>`` also finds the D4RL entry shared by every version of
+    both, ``d4rl.<task>-<dataset>`` without ``-vN`` (``hopper-v2.medium-v1``:
+    ``d4rl.hopper-medium``)."""
+    paper = board().get("paper", {})
+    name, _, dataset = task.partition(".")
+    d4rl = f"d4rl.{_unversioned(name)}-{_unversioned(dataset)}" if dataset else ""
+    for entry in paper.get(task, paper.get(d4rl, [])):
         if fnmatch.fnmatchcase(label, entry["match"]) and key in entry:
             return str(entry[key]), str(entry.get("source", ""))
     return None
+
+
+def _unversioned(name: str) -> str:
+    return re.sub(r"-v\d+$", "", name)
 
 
 def group_key(results: dict[str, Any]) -> str:

@@ -3,8 +3,10 @@
 ``tune_dt_target`` picks DT(t)'s return target, a fraction of the dataset's max return, as the
 paper did (toy grid 0.80, 0.81, ..., 0.90, 1.0), by mean return on the first tuning seeds.
 ``tune_autopilot`` picks a task's best oracle preset ("autopilot(t)") by success, then driving
-score, on the first tuning seeds. ``tune_agents`` compares any agents (model variants, planners)
-the same way, so an ablation is chosen before anything is scored on the evaluation seeds.
+score, on the first tuning seeds. ``tune_agents`` compares any agents (model variants, planners,
+training recipes) the same way, so an ablation is chosen before anything is scored on the
+evaluation seeds. On a control task (MuJoCo), which has no success or driving score, it ranks
+by mean return instead.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 from splt_bench.harness.score import score
+from splt_bench.tasks.registry import get_spec
 
 PAPER_TOY_FRACTIONS = (*(round(0.80 + 0.01 * i, 2) for i in range(11)), 1.0)
 
@@ -46,8 +49,10 @@ def tune_autopilot(task_id: str, grid: tuple[float, ...] = (0.0, 0.25, 0.5, 0.75
 def tune_agents(task_id: str, agents: list[str], episodes: int = 50, workers: int = 1,
                 progress: bool = False) -> dict[str, Any]:
     """Score each agent spec on the first ``episodes`` tuning seeds. The best is the highest
-    success rate, then driving score; a tie goes to the earlier agent (list the baseline
-    first). Rows carry each agent's full config, so the choice can be traced."""
+    success rate, then driving score (on a control task: the highest mean return); a tie goes
+    to the earlier agent (list the baseline first). Rows carry each agent's full config, so
+    the choice can be traced."""
+    control = get_spec(task_id).is_control
     rows = []
     for agent in agents:
         results = score(task_id, agent, episodes, split="tune", workers=workers,
@@ -56,11 +61,20 @@ def tune_agents(task_id: str, agents: list[str], episodes: int = 50, workers: in
                      "config": results["agent"]["config"],
                      "success_ci95": [results["summary"]["success_rate"]["ci95_low"],
                                       results["summary"]["success_rate"]["ci95_high"]],
-                     **_driving_row(results)})
-    best = max(range(len(rows)),
-               key=lambda i: (rows[i]["success_rate"], rows[i]["driving_score"], -i))
-    return {"task": task_id, "episodes": episodes, "seeds": "tune", "rows": rows,
-            "best_agent": rows[best]["agent"], "best_row": best}
+                     **(_control_row(results) if control else _driving_row(results))})
+    ranked = ((lambda r: (r["return"],)) if control
+              else (lambda r: (r["success_rate"], r["driving_score"])))
+    best = max(range(len(rows)), key=lambda i: (*ranked(rows[i]), -i))
+    return {"task": task_id, "episodes": episodes, "seeds": "tune",
+            "ranked_by": "return" if control else "success_rate, driving_score",
+            "rows": rows, "best_agent": rows[best]["agent"], "best_row": best}
+
+
+def _control_row(results: dict[str, Any]) -> dict[str, Any]:
+    s = results["summary"]
+    ret = s["return"]
+    return {"return": ret["mean"], "return_ci95": [ret["ci95_low"], ret["ci95_high"]],
+            "normalized_score": s["normalized_score"]["mean"], "length": s["length"]["mean"]}
 
 
 def _driving_row(results: dict[str, Any]) -> dict[str, Any]:
