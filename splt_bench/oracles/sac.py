@@ -141,47 +141,56 @@ def train_sac(env_id: str, seed: int, steps: int, out: Path, eval_every: int = 1
               log=print) -> list[dict]:
     """Train SAC for ``steps`` env steps; an actor file and a curve point every ``eval_every``."""
     try:
-        import gymnasium as gym
-        from stable_baselines3 import SAC
+        import stable_baselines3  # noqa: F401
     except ImportError as e:  # pragma: no cover - depends on the optional extra
         raise SpltBenchError(f"train-oracle needs stable-baselines3 ({e}); "
                              "pip install 'splt-bench[oracles]'") from None
     out = Path(out)
     with exclusive(out, "oracle run"):
-        quiet_mujoco()
-        torch.set_num_threads(1)
-        env = gym.make(env_id)
-        model = SAC("MlpPolicy", env, seed=seed, learning_starts=learning_starts, device="cpu",
-                    verbose=0)
-        curve: list[dict] = []
-        if resume and (out / "state" / "meta.json").exists():
-            try:
-                curve = _load_state(model, out)
-            except (KeyError, ValueError, TypeError, RuntimeError, OSError, SafetensorError) as e:
-                raise SpltBenchError(f"{out / 'state'}: not a resumable SAC state "
-                                     f"({type(e).__name__}: {str(e)[:200]}); remove the folder "
-                                     "to start over") from None
-            log(f"resumed {env_id} seed {seed} at {model.num_timesteps} steps")
-        wall = curve[-1]["wall_s"] if curve else 0.0
-        while model.num_timesteps < steps:
-            start, t0 = model.num_timesteps, time.perf_counter()
-            chunk = min(eval_every - start % eval_every, steps - start)
-            model._last_obs = None    # each chunk starts a fresh episode (see the module notes)
-            model.learn(chunk, reset_num_timesteps=False, progress_bar=False)
-            wall += time.perf_counter() - t0
-            ret = _evaluate(model, env_id, eval_seed, EVAL_EPISODES)
-            n = model.num_timesteps
-            curve.append({"steps": n, "wall_s": round(wall, 1), "eval_return": round(ret, 2)})
-            atomic_write(out / f"actor-{n}.safetensors",
-                         lambda tmp: save_file(actor_tensors(model), str(tmp)))
-            atomic_write_json(out / "curve.json", {"env_id": env_id, "seed": seed, "curve": curve})
-            _save_state(model, out, curve)
-            rate = (n - start) / max(time.perf_counter() - t0, 1e-9)
-            eta = (steps - n) / max(rate, 1e-9)
-            log(f"{env_id} seed {seed}: {n}/{steps} steps, eval return {ret:.1f}, "
-                f"{rate:.1f} steps/s, ETA {eta / 60:.0f} min")
-        env.close()
-        return curve
+        return _run(env_id, seed, steps, out, eval_every, eval_seed, resume, learning_starts,
+                    log)
+
+
+def _run(env_id: str, seed: int, steps: int, out: Path, eval_every: int, eval_seed: int,
+         resume: bool, learning_starts: int, log) -> list[dict]:
+    """The run itself, with ``out`` locked by :func:`train_sac`."""
+    import gymnasium as gym
+    from stable_baselines3 import SAC
+
+    quiet_mujoco()
+    torch.set_num_threads(1)
+    env = gym.make(env_id)
+    model = SAC("MlpPolicy", env, seed=seed, learning_starts=learning_starts, device="cpu",
+                verbose=0)
+    curve: list[dict] = []
+    if resume and (out / "state" / "meta.json").exists():
+        try:
+            curve = _load_state(model, out)
+        except (KeyError, ValueError, TypeError, RuntimeError, OSError, SafetensorError) as e:
+            raise SpltBenchError(f"{out / 'state'}: not a resumable SAC state "
+                                 f"({type(e).__name__}: {str(e)[:200]}); remove the folder "
+                                 "to start over") from None
+        log(f"resumed {env_id} seed {seed} at {model.num_timesteps} steps")
+    wall = curve[-1]["wall_s"] if curve else 0.0
+    while model.num_timesteps < steps:
+        start, t0 = model.num_timesteps, time.perf_counter()
+        chunk = min(eval_every - start % eval_every, steps - start)
+        model._last_obs = None    # each chunk starts a fresh episode (see the module notes)
+        model.learn(chunk, reset_num_timesteps=False, progress_bar=False)
+        wall += time.perf_counter() - t0
+        ret = _evaluate(model, env_id, eval_seed, EVAL_EPISODES)
+        n = model.num_timesteps
+        curve.append({"steps": n, "wall_s": round(wall, 1), "eval_return": round(ret, 2)})
+        atomic_write(out / f"actor-{n}.safetensors",
+                     lambda tmp: save_file(actor_tensors(model), str(tmp)))
+        atomic_write_json(out / "curve.json", {"env_id": env_id, "seed": seed, "curve": curve})
+        _save_state(model, out, curve)
+        rate = (n - start) / max(time.perf_counter() - t0, 1e-9)
+        eta = (steps - n) / max(rate, 1e-9)
+        log(f"{env_id} seed {seed}: {n}/{steps} steps, eval return {ret:.1f}, "
+            f"{rate:.1f} steps/s, ETA {eta / 60:.0f} min")
+    env.close()
+    return curve
 
 
 if __name__ == "__main__":  # pragma: no cover - a development entry; the CLI is train-oracle
