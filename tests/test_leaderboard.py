@@ -248,5 +248,8 @@ def test_every_version_of_a_control_task_shows_the_d4rl_numbers_of_its_environme
         assert paper_value(f"{task}.medium-expert-v1", "splt", "normalized_score")[0] == \
             "104.8 ± 2.6"
     assert paper_value("halfcheetah-v1.medium-v1", "bc", "normalized_score")[0] == "43.1"
+    assert paper_value("hopper-v2.medium-v1", "bc (10,000 updates)", "normalized_score")[0] == \
+        "63.9"                                     # the same method on a longer recipe
+    assert paper_value("hopper-v2.medium-v1", "splt:planner=max", "normalized_score") is None
     assert paper_value("hopper-v2.medium-v1", "my-agent", "normalized_score") is None
     assert paper_value("brake-or-go-v1", "splt", "return")[0] == "78.5 ± 0.2"
