@@ -22,20 +22,13 @@ import time
 from pathlib import Path
 
 import torch
+from tt_attention_dropout import batch as windows  # random TT windows (a sibling script)
 
 from splt_bench.agents.tt_beam import BeamConfig, TTAgent, beam_plan
 from splt_bench.core.io import atomic_write_json
 from splt_bench.models import gpt
 from splt_bench.models.tt import TT, TTConfig
 from splt_bench.tasks import get_spec
-
-
-def windows(b: int, k: int, obs_dim: int, act_dim: int) -> dict[str, torch.Tensor]:
-    g = torch.Generator().manual_seed(0)
-    return {"observations": torch.randn(b, k, obs_dim, generator=g),
-            "actions": torch.randn(b, k, act_dim, generator=g),
-            "rewards": torch.randn(b, k, generator=g), "values": torch.randn(b, k, generator=g),
-            "mask": torch.ones(b, k)}
 
 
 def main() -> None:
