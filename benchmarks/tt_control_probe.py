@@ -24,7 +24,7 @@ from pathlib import Path
 import torch
 from tt_attention_dropout import batch as windows  # random TT windows (a sibling script)
 
-from splt_bench.agents.tt_beam import BeamConfig, TTAgent, beam_plan
+from splt_bench.agents.tt_beam import TTAgent, beam_plan
 from splt_bench.core.io import atomic_write_json
 from splt_bench.models import gpt
 from splt_bench.models.tt import TT, TTConfig
@@ -59,9 +59,7 @@ def main() -> None:
         opt.step()
         update_s.append(time.perf_counter() - t0)
     model.eval()
-    agent = TTAgent(model)
-    beam = BeamConfig(beam_width=agent.cfg.beam_width, n_expand=agent.cfg.n_expand,
-                      horizon=agent.cfg.horizon)
+    beam = TTAgent(model).cfg                                    # the shipped agent's beam
     steps = cfg.history * cfg.transition_dim + cfg.obs_dim     # 5 past steps and the present
     context = torch.randint(0, cfg.n_bins, (args.episodes, steps))
     context += torch.arange(steps) % cfg.transition_dim * cfg.n_bins
@@ -81,7 +79,8 @@ def main() -> None:
                 f"windows of {cfg.transition_dim} tokens) and one beam decision for a batch of "
                 f"{args.episodes} episodes (width {beam.beam_width}, {beam.n_expand} "
                 f"expansions, horizon {beam.horizon}), 1 torch thread",
-        "command": f"python benchmarks/tt_control_probe.py --task {spec.id}",
+        "command": f"python benchmarks/tt_control_probe.py --task {spec.id} --updates "
+                   f"{args.updates} --decisions {args.decisions} --episodes {args.episodes}",
         "load_average_1min": round(os.getloadavg()[0], 2),
         "s_per_update": round(s_update, 2), "s_per_decision": round(s_decision, 2),
         "tokens_per_window": cfg.window * cfg.transition_dim,

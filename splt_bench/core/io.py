@@ -11,6 +11,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from splt_bench.core.errors import SpltBenchError
+
 
 def _umask() -> int:
     mask = os.umask(0)
@@ -68,8 +70,6 @@ def atomic_write_json(path: Path, obj: Any, compact: bool = False) -> None:
 
 
 def read_json(path: Path, what: str = "JSON file") -> Any:
-    from splt_bench.core.errors import SpltBenchError
-
     try:
         return json.loads(Path(path).read_text())
     except FileNotFoundError:
@@ -97,8 +97,6 @@ def exclusive(folder: Path, what: str) -> Iterator[None]:
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            from splt_bench.core.errors import SpltBenchError
-
             raise SpltBenchError(f"{folder}: another process is writing this {what} now; wait "
                                  "for it to finish or choose another --out") from None
         yield

@@ -53,6 +53,7 @@ def tune_agents(task_id: str, agents: list[str], episodes: int = 50, workers: in
     to the earlier agent (list the baseline first). Rows carry each agent's full config, so
     the choice can be traced."""
     control = get_spec(task_id).is_control
+    ranked_by = "return" if control else "success_rate, driving_score"
     rows = []
     for agent in agents:
         results = score(task_id, agent, episodes, split="tune", workers=workers,
@@ -62,11 +63,9 @@ def tune_agents(task_id: str, agents: list[str], episodes: int = 50, workers: in
                      "success_ci95": [results["summary"]["success_rate"]["ci95_low"],
                                       results["summary"]["success_rate"]["ci95_high"]],
                      **(_control_row(results) if control else _driving_row(results))})
-    ranked = ((lambda r: (r["return"],)) if control
-              else (lambda r: (r["success_rate"], r["driving_score"])))
-    best = max(range(len(rows)), key=lambda i: (*ranked(rows[i]), -i))
-    return {"task": task_id, "episodes": episodes, "seeds": "tune",
-            "ranked_by": "return" if control else "success_rate, driving_score",
+    fields = ranked_by.split(", ")
+    best = max(range(len(rows)), key=lambda i: (*(rows[i][f] for f in fields), -i))
+    return {"task": task_id, "episodes": episodes, "seeds": "tune", "ranked_by": ranked_by,
             "rows": rows, "best_agent": rows[best]["agent"], "best_row": best}
 
 
