@@ -39,16 +39,25 @@ def plain_loop_steps_per_s(seconds: float = 2.0) -> tuple[float, int]:
     return steps / (time.perf_counter() - started), steps
 
 
-def bench_generate(steps: int = 100_000) -> dict[str, Any]:
+def bench_generate(steps: int = 100_000, repeats: int = 3) -> dict[str, Any]:
+    """Toy generation against the plain loop, each the best of ``repeats`` runs (a busy
+    machine only ever slows a run down, so the best run is the least disturbed one)."""
+    walls = []
     with tempfile.TemporaryDirectory() as tmp:
         generate(TOY, 100, 0, Path(tmp) / "warm-up", progress=False)   # imports, caches
-        started = time.perf_counter()
-        manifest = generate(TOY, steps, 0, Path(tmp) / "data", progress=False)
-        wall = time.perf_counter() - started
+        for k in range(repeats):
+            started = time.perf_counter()
+            manifest = generate(TOY, steps, 0, Path(tmp) / f"data-{k}", progress=False)
+            walls.append(time.perf_counter() - started)
+    wall = min(walls)
     rate = manifest["totals"]["rows"] / wall
-    loop_rate, loop_steps = plain_loop_steps_per_s()
-    return {"steps": manifest["totals"]["rows"], "generate_wall_s": round(wall, 3),
+    loops = [plain_loop_steps_per_s() for _ in range(repeats)]
+    loop_rate, loop_steps = max(loops)
+    return {"steps": manifest["totals"]["rows"], "repeats": repeats,
+            "generate_wall_s": round(wall, 3),
+            "generate_wall_s_all": [round(w, 3) for w in walls],
             "generate_steps_per_s": round(rate), "plain_loop_steps_per_s": round(loop_rate),
+            "plain_loop_steps_per_s_all": [round(r) for r, _ in loops],
             "plain_loop_steps_measured": loop_steps, "ratio": round(rate / loop_rate, 1)}
 
 

@@ -720,10 +720,12 @@ def _bench(name: str, json_file: Path | None, *args: Any) -> None:
 @_errors
 def bench_generate(
     steps: Annotated[int, typer.Option(help="transitions to generate")] = 100_000,
+    repeats: Annotated[int, typer.Option(help="runs of each; the best one counts")] = 3,
     json_file: JsonOut = None,
 ) -> None:
     """Dataset generation wall time against a plain per-step loop over the single env."""
-    _bench("bench_generate", json_file, steps)
+    _positive("--repeats", repeats)
+    _bench("bench_generate", json_file, steps, repeats)
 
 
 @bench_app.command("generate-nocrash")

@@ -55,13 +55,16 @@ def test_interrupted_run_resumes_without_redoing_shards(tmp_path, small_dataset,
     with pytest.raises(DatasetError, match="interrupted: re-run"):
         load(out)
     kept = {p.name: p.stat().st_mtime_ns for p in (out / "data").iterdir()}
+    (out / ".progress" / "shard-00001.json").write_text('[{"episode_id": 1')   # torn rows
 
     calls.clear()
     monkeypatch.setattr(gen, "_write_shard", lambda *a: calls.append(a[2]) or real(*a))
     generate(TOY, 2000, 0, out, episodes_per_shard=12, progress=False)
-    assert 0 not in calls and 1 not in calls                     # finished shards kept
+    assert 0 not in calls and 1 in calls            # shard 0 kept; shard 1 lost its rows: redone
+    del kept["train-00001.parquet"]
     assert {p: (out / "data" / p).stat().st_mtime_ns for p in kept} == kept
     assert sha256_file(out / "manifest.json") == sha256_file(small_dataset / "manifest.json")
+    assert not (out / "progress.json").exists() and not (out / ".progress").exists()
 
 
 def test_folder_holding_another_dataset_is_refused(tmp_path, small_dataset):

@@ -5,13 +5,16 @@ holds episodes ``[k E, (k + 1) E)`` (E = ``episodes_per_shard``), so a shard's c
 on the command, never on the worker count. Episodes are taken in order until they hold at least
 ``steps`` transitions; the last shard is cut after that episode.
 
-Each finished shard is written atomically and noted in ``progress.json``; an interrupted run
-re-run with the same command verifies and keeps those shards and generates only the rest. The
-episode table, the statistics and, last, ``manifest.json`` are written at the end.
+Each finished shard is written atomically and noted in ``progress.json`` (its file and hashes),
+its episode rows in a file of its own under ``.progress/`` (written once, so the cost of noting a
+shard does not grow with the shards before it); an interrupted run re-run with the same command
+verifies and keeps those shards and generates only the rest. The episode table, the statistics
+and, last, ``manifest.json`` are written at the end.
 """
 
 from __future__ import annotations
 
+import shutil
 from collections import deque
 from collections.abc import Iterator
 from dataclasses import asdict, dataclass
@@ -21,7 +24,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from splt_bench.core.errors import DatasetError
+from splt_bench.core.errors import DatasetError, SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write, atomic_write_json, read_json, sha256_file
 from splt_bench.core.seeding import episode_streams
@@ -171,6 +174,21 @@ def _results(config: GenerateConfig, todo: Iterator[int], workers: int,
         yield indices.popleft(), shard
 
 
+def _rows_path(out: Path, index: int) -> Path:
+    """Where a finished shard's episode rows wait for the manifest."""
+    return out / schema.PROGRESS_ROWS / f"shard-{index:05d}.json"
+
+
+def _note_shard(out: Path, identity: dict[str, Any], task_id: str,
+                known: dict[int, dict[str, Any]], index: int) -> None:
+    """Record a finished shard: its episode rows once, then the shard list (no rows)."""
+    atomic_write_json(_rows_path(out, index), known[index]["episode_rows"], compact=True)
+    atomic_write_json(out / schema.PROGRESS, compact=True, obj={
+        "generator": identity, "task": {"id": task_id},
+        "shards": [{k: v for k, v in known[i].items() if k != "episode_rows"}
+                   for i in sorted(known)]})
+
+
 def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, Any]]:
     """Shards already finished by an earlier run of the same command (verified)."""
     for name in (schema.MANIFEST, schema.PROGRESS):
@@ -186,7 +204,12 @@ def _check_folder(out: Path, identity: dict[str, Any]) -> dict[int, dict[str, An
         return {}
     done = {}
     for shard in read_json(progress, schema.PROGRESS)["shards"]:
-        path = out / shard["path"]
+        path, rows = out / shard["path"], _rows_path(out, shard["index"])
+        if "episode_rows" not in shard:   # (progress files before .progress/ held them)
+            try:
+                shard = {**shard, "episode_rows": read_json(rows, "shard episode rows")}
+            except SpltBenchError:
+                continue                   # its rows are lost or torn: generate it again
         if path.exists() and sha256_file(path) == shard["sha256"]:
             done[shard["index"]] = shard
     return done
@@ -238,9 +261,7 @@ def generate(task_id: str, steps: int, seed: int, out: Path, workers: int = 1,
                 assert got == index
                 records, params = _cut(records, params, steps - total)
                 known[index] = _write_shard(out, config, index, records, params)
-                atomic_write_json(out / schema.PROGRESS, compact=True, obj={
-                    "generator": identity, "task": {"id": spec.id},
-                    "shards": [known[i] for i in sorted(known)]})
+                _note_shard(out, identity, spec.id, known, index)
             finished.append(known[index])
             total += known[index]["rows"]
             bar.update(min(known[index]["rows"], steps - bar.n))
@@ -294,6 +315,7 @@ def _finish(out: Path, config: GenerateConfig, identity: dict[str, Any],
                                                   progress=progress)
     atomic_write_json(out / schema.MANIFEST, manifest)
     (out / schema.PROGRESS).unlink(missing_ok=True)
+    shutil.rmtree(out / schema.PROGRESS_ROWS, ignore_errors=True)
     dataset = load(out)
     compute_stats(dataset)
     write_card(out, dataset)

@@ -22,6 +22,7 @@ MANIFEST = "manifest.json"
 EPISODES = "episodes.parquet"
 STATS = "stats.json"
 PROGRESS = "progress.json"
+PROGRESS_ROWS = ".progress"      # finished shards' episode rows, until the manifest
 
 # Fixed writer settings: with the same pyarrow version, the same table gives the same bytes.
 WRITE_OPTIONS: dict[str, Any] = dict(compression="zstd", compression_level=3, use_dictionary=False,
