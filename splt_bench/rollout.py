@@ -298,8 +298,9 @@ class _Accumulator:
     def ended(self, was_live: np.ndarray) -> int:
         """Episodes that ended since ``was_live`` (lost ones end later, when they run again)."""
         ended = was_live & ~self.live
-        ended[list(self.lost)] = False
-        return int(ended.sum())
+        if self.lost:
+            ended[list(self.lost)] = False
+        return int(np.count_nonzero(ended))
 
     def lose(self, slot: int) -> None:
         if self.live[slot]:
@@ -307,17 +308,21 @@ class _Accumulator:
             self.live[slot] = False
 
     def add(self, t: int, step, actions: np.ndarray) -> None:
+        # called once per step, often for one episode (generation): few numpy calls, and the
+        # event loops only where something happened
         live, ev = self.live, step.events
+        reward = np.where(live, step.reward, 0.0)
         self.length += live
-        self.ret += np.where(live, step.reward, 0.0)
-        self.rewards[:, t] = np.where(live, step.reward, 0.0)
+        self.ret += reward
+        self.rewards[:, t] = reward
         self.distance += np.where(live, ev.distance_m, 0.0)
         self.progress += np.where(live, ev.progress_m, 0.0)
-        kinds = [(COLLISION, ev.collisions), *sorted(ev.infractions.items())]
-        for kind, count in kinds:
+        for kind, count in ((COLLISION, ev.collisions), *sorted(ev.infractions.items())):
+            if not np.count_nonzero(count):
+                continue
             for slot in np.flatnonzero(live & (np.asarray(count) > 0)):
                 self.events[slot] += [(kind, t)] * int(count[slot])
-        if ev.fault is not None:
+        if ev.fault is not None and np.count_nonzero(ev.collisions):
             for slot in np.flatnonzero(live & (np.asarray(ev.collisions) > 0)):
                 if ev.fault[slot]:
                     self.faults[slot][t] = str(ev.fault[slot])
@@ -329,14 +334,15 @@ class _Accumulator:
         self.terminated |= live & step.terminated
         self.truncated |= live & step.truncated
         if self.record:
-            rows = np.flatnonzero(live)
+            rows = slice(None) if np.count_nonzero(live) == len(live) else np.flatnonzero(live)
             self.obs_buf[rows, t + 1] = step.observation[rows]
             self.act_buf[rows, t] = actions[rows]
             self.rew_buf[rows, t] = step.reward[rows]
-            for name, column in _event_columns(ev).items():
-                self.ev_buf.setdefault(name, np.zeros((len(live), self.spec.max_steps),
-                                                      column.dtype))
-                self.ev_buf[name][rows, t] = column[rows]
+            for name, column, dtype in _event_columns(ev):
+                buf = self.ev_buf.get(name)
+                if buf is None:
+                    buf = self.ev_buf[name] = np.zeros((len(live), self.spec.max_steps), dtype)
+                buf[rows, t] = column[rows]             # cast to the column's dtype
 
     def records(self) -> dict[int, EpisodeRecord]:
         out = {}
@@ -391,7 +397,7 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
         observe = getattr(agent, "observe_batch", None)   # agents that track rewards (DT)
         truth = _privileged(agent, vec)
         for t in range(spec.max_steps):
-            if not b.live.any():
+            if not np.count_nonzero(b.live):
                 break
             was_live = b.live.copy()
             if truth is not None:
@@ -400,8 +406,10 @@ def _run_batch(spec: TaskSpec, agent: BatchAgent, seeds: list[int],
             if actions is None:                           # the agent raised: all slots failed
                 on_done(b.ended(was_live))
                 break
-            b.clipped += b.live & np.any((actions < low) | (actions > high), axis=1)
-            applied = np.clip(actions, low, high)
+            outside = (actions < low) | (actions > high)
+            if outside.any():
+                b.clipped += b.live & outside.any(axis=1)
+            applied = np.minimum(np.maximum(actions, low), high)     # np.clip, fewer calls
             step = vec.step(applied)
             if observe is not None:
                 observe(step.reward, b.live.copy())
@@ -456,8 +464,9 @@ def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndar
         b.lose(slot)
     for slot, reason in out.failures.items():
         b.fail(slot, reason, t)
-    for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(out.actions), axis=1)):
-        b.fail(slot, f"agent returned a bad action: {nonfinite(out.actions[slot])}", t)
+    if not np.isfinite(out.actions).all():
+        for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(out.actions), axis=1)):
+            b.fail(slot, f"agent returned a bad action: {nonfinite(out.actions[slot])}", t)
     if out.predicted_return is not None:
         p = out.predicted_return
         for slot in np.flatnonzero(b.live & np.isinf(p)):
@@ -472,10 +481,10 @@ def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndar
     return np.where(b.live[:, None], out.actions, 0.0)
 
 
-def _event_columns(ev) -> dict[str, np.ndarray]:
-    columns = {"distance_m": ev.distance_m.astype(np.float32),
-               "speed": ev.speed.astype(np.float32),
-               "collision": ev.collisions.astype(np.int32)}
+def _event_columns(ev) -> list[tuple[str, np.ndarray, type]]:
+    """(name, values, dtype of the recorded column) of each per-step event column."""
+    columns = [("distance_m", ev.distance_m, np.float32), ("speed", ev.speed, np.float32),
+               ("collision", ev.collisions, np.int32)]
     for kind, count in sorted(ev.infractions.items()):
-        columns[f"infraction_{kind}"] = count.astype(np.int32)
+        columns.append((f"infraction_{kind}", count, np.int32))
     return columns

@@ -100,11 +100,12 @@ class StepBuilder:
 
     def __init__(self, num_envs: int, infractions: Sequence[str]) -> None:
         n = num_envs
-        self.reward, self.terminated, self.truncated = np.zeros(n), np.zeros(n, bool), \
-            np.zeros(n, bool)
-        self.distance, self.progress, self.speed = np.zeros(n), np.zeros(n), np.zeros(n)
-        self.collisions, self.goal = np.zeros(n, np.int64), np.zeros(n, bool)
-        self.infractions = {k: np.zeros(n, np.int64) for k in infractions}
+        # one block per dtype, a row per field (a step of one episode pays for 4 allocations)
+        self.reward, self.distance, self.progress, self.speed = np.zeros((4, n))
+        self.terminated, self.truncated, self.goal = np.zeros((3, n), bool)
+        counts = np.zeros((1 + len(infractions), n), np.int64)
+        self.collisions = counts[0]
+        self.infractions = {k: counts[1 + i] for i, k in enumerate(infractions)}
         self.fault = np.full(n, "", dtype=object)
 
     def add(self, slot: int, r: StepResult, obs: np.ndarray) -> bool:
