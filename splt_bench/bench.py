@@ -65,11 +65,14 @@ def bench_generate_nocrash(task_id: str = "nocrash-train-v2", shards: int = 2,
                            env_episodes: int = 3) -> dict[str, Any]:
     """NoCrash generation against the env's own steps/s, by phase, in this process.
 
-    ``shard``: the episodes of ``shards`` dataset shards (oracle, env steps, resets, recording),
-    as ``generate --workers 1`` runs them; ``reference``: the expert's 100 tuning episodes that
-    every manifest of a v2 task carries (a fixed cost per dataset); ``env``: the env's step calls
-    alone (``bench nocrash``, best of one run). The projection for a 300k-step dataset at one
-    worker is 300k / shard rate + the reference time (files and statistics excluded).
+    ``first_shard``: shard 0 in a fresh process (imports, the simulator's start, the town),
+    once per generating process; ``shard``: the next ``shards`` shards' episodes (oracle, env
+    steps, resets, recording), as ``generate --workers 1`` runs them; ``reference``: the
+    expert's 100 tuning episodes that every manifest of a v2 task carries (a fixed cost per
+    dataset); ``env``: the env's step calls alone (``bench nocrash``, best of one run). The
+    ratio compares the env with the steady shards, as ``bench nocrash`` times only step calls.
+    The projection for a 300k-step dataset at one worker is the first shard + the rest at the
+    steady shard rate + the reference time (files and statistics excluded).
     """
     from splt_bench.data import reference
     from splt_bench.data.generate import GenerateConfig, generate_shard
@@ -77,8 +80,11 @@ def bench_generate_nocrash(task_id: str = "nocrash-train-v2", shards: int = 2,
     spec = get_spec(task_id)
     per_shard = spec.dataset.episodes_per_shard
     config = GenerateConfig(task_id, 1, 0, per_shard)
+    started = time.perf_counter()
+    first_rows = sum(r.length for r in generate_shard(config, 0)[0])
+    first_s = time.perf_counter() - started
     started, rows = time.perf_counter(), 0
-    for index in range(shards):
+    for index in range(1, shards + 1):
         records, _ = generate_shard(config, index)
         rows += sum(r.length for r in records)
     shard_s = time.perf_counter() - started
@@ -87,13 +93,17 @@ def bench_generate_nocrash(task_id: str = "nocrash-train-v2", shards: int = 2,
     reference_s = time.perf_counter() - started
     env = bench_nocrash(task_id, env_episodes, 1)
     shard_rate = rows / shard_s
-    return {"task": task_id, "shards": shards, "episodes": shards * per_shard, "steps": rows,
+    return {"task": task_id, "first_shard_steps": first_rows,
+            "first_shard_s": round(first_s, 2),
+            "first_shard_steps_per_s": round(first_rows / first_s),
+            "shards": shards, "episodes": shards * per_shard, "steps": rows,
             "shard_s": round(shard_s, 2), "shard_steps_per_s": round(shard_rate),
             "env_steps_per_s": env["env_steps_per_s"],
             "env_over_shard_ratio": round(env["env_steps_per_s"] / shard_rate, 2),
             "reference_episodes": reference.EXPERT_EPISODES,
             "reference_s": round(reference_s, 1),
-            "projected_300k_steps_s": round(300_000 / shard_rate + reference_s)}
+            "projected_300k_steps_s": round(first_s + max(0, 300_000 - first_rows) / shard_rate
+                                            + reference_s)}
 
 
 def bench_sweep(path: Path, probe_updates: int = 50, probe_episodes: int | None = None,
