@@ -322,9 +322,7 @@ class _Accumulator:
                 continue
             for slot in np.flatnonzero(live & (np.asarray(count) > 0)):
                 self.events[slot] += [(kind, t)] * int(count[slot])
-        if ev.fault is not None and np.count_nonzero(ev.collisions):
-            for slot in np.flatnonzero(live & (np.asarray(ev.collisions) > 0)):
-                if ev.fault[slot]:
+                if kind == COLLISION and ev.fault is not None and ev.fault[slot]:
                     self.faults[slot][t] = str(ev.fault[slot])
         if ev.route_length_m is not None:
             self.route_length = np.where(live, ev.route_length_m, self.route_length)
@@ -464,8 +462,9 @@ def _act(b: _Accumulator, agent: BatchAgent, obs: np.ndarray, t: int) -> np.ndar
         b.lose(slot)
     for slot, reason in out.failures.items():
         b.fail(slot, reason, t)
-    if not np.isfinite(out.actions).all():
-        for slot in np.flatnonzero(b.live & ~np.all(np.isfinite(out.actions), axis=1)):
+    finite = np.isfinite(out.actions).all(axis=1)
+    if not finite.all():
+        for slot in np.flatnonzero(b.live & ~finite):
             b.fail(slot, f"agent returned a bad action: {nonfinite(out.actions[slot])}", t)
     if out.predicted_return is not None:
         p = out.predicted_return

@@ -74,8 +74,7 @@ class PresetAutopilot:
 
     def action_noise(self, dims: int) -> np.ndarray:
         """This step's Gaussian noise, one row per episode (from its own stream)."""
-        draws = [r.standard_normal(dims) for r in self.rngs]
-        return self.noise * (draws[0][None] if len(draws) == 1 else np.stack(draws))
+        return self.noise * np.stack([r.standard_normal(dims) for r in self.rngs])
 
 
 class Families:

@@ -265,7 +265,7 @@ class NoCrashVec:
     def step(self, actions: np.ndarray) -> StepBatch:
         out = StepBuilder(self.num_envs, INFRACTIONS)
         failures: dict[int, str] = {}
-        live = (~self.done).nonzero()[0]
+        live = np.flatnonzero(~self.done)
         for slot in live:
             self.workers[slot].send("step", np.asarray(actions[slot], np.float64))
         for slot in live:
