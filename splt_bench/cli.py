@@ -14,6 +14,7 @@ from rich.table import Table
 
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.executor import parse_executor
+from splt_bench.core.memory import keep_freed_memory
 
 app = typer.Typer(help="splt-bench: offline RL benchmarks for stochastic driving.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
@@ -31,6 +32,7 @@ def _errors(fn):
     an interruption keeps (``KEEPS``)."""
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
+        keep_freed_memory()          # this process and the workers it starts
         try:
             return fn(*args, **kwargs)
         except SpltBenchError as e:

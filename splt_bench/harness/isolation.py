@@ -43,6 +43,7 @@ from splt_bench.core.agents import (
     describe_exception,
 )
 from splt_bench.core.errors import SpltBenchError
+from splt_bench.core.memory import keep_freed_memory
 from splt_bench.tasks.spec import TaskSpec
 
 LOAD_GRACE_S = 60.0     # loading may take this much beyond --step-timeout (torch, a checkpoint)
@@ -321,6 +322,7 @@ class IsolatedAgent:
 # -- the worker side ----------------------------------------------------------------------------
 
 def serve(rx: int, tx: int) -> None:
+    keep_freed_memory()              # the agent's large tensors reuse freed memory
     agent: Any = None
     spec: TaskSpec | None = None
     while True:
