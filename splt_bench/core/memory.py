@@ -4,7 +4,7 @@ glibc serves a block above its mmap threshold (32 MiB at most) by a fresh ``mmap
 back with ``munmap`` when it is freed. A loop that allocates the same large tensors again and
 again then pays a page fault and a zeroed page for every 4 KiB on every pass: TT's beam search
 over 100 toy episodes (25,600 beam rows) spent about a quarter of its time in the kernel that
-way (``benchmarks/malloc-keep-busy.json``). With mmap off and a high trim threshold, freed
+way (``benchmarks/malloc-keep-quiet.json``). With mmap off and a high trim threshold, freed
 blocks stay in the heap and the next allocation of that size reuses them. Tensor contents and
 their 64-byte alignment do not depend on where the block comes from, so results are unchanged.
 
