@@ -1,7 +1,7 @@
 """glibc's defaults against the command line's malloc settings (:mod:`splt_bench.core.memory`),
 each in its own process, interleaved; the outputs must be identical.
 
-    python benchmarks/malloc_keep.py --json benchmarks/malloc-keep.json
+    python benchmarks/malloc_keep.py --score-episodes 20 --json benchmarks/malloc-keep-quiet.json
 
 Workloads, on one torch thread: one TT beam-search decision (TT's default beam: width 128,
 2 expansions, h 5) for 100 toy episodes at once, as ``score`` plans a batch (25,600 beam rows),
@@ -26,6 +26,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from splt_bench.core import memory
+
 WORK = """
 import hashlib, json, resource, sys, time
 import torch
@@ -37,14 +39,9 @@ from splt_bench.models.registry import recipe
 torch.manual_seed(0)
 if kind == "tt":
     from splt_bench.agents.tt_beam import BeamConfig, beam_plan
-    from splt_bench.models.tt import TT, TTConfig
-    model = TT(TTConfig(obs_dim=4, act_dim=1, **recipe("tt", "cpu")[0])).eval()
-    mc = model.cfg
-    model.discretiser.edges.copy_(
-        torch.linspace(-1, 1, mc.n_bins + 1).repeat(mc.transition_dim, 1))
-    length = mc.transition_dim * 5 + mc.obs_dim
-    context = (torch.randint(0, mc.n_bins, (100, length))
-               + (torch.arange(length) % mc.transition_dim) * mc.n_bins)
+    sys.path.insert(0, sys.argv[3])
+    from tt_beam_cache import untrained_tt
+    model, context = untrained_tt(4, 1, 100)        # the toy's shapes
     run = lambda: beam_plan(model, context, 5, BeamConfig(), torch.Generator().manual_seed(1))
 else:
     from splt_bench.agents.splt_search import plan
@@ -67,16 +64,16 @@ print(json.dumps({"applied": applied, "best_s": min(times), "user_s": end.ru_uti
 """
 
 MODES = {"glibc_default": {"SPLT_BENCH_MALLOC": "default"}, "keep": {}}
+HERE = Path(__file__).resolve().parent
 
 
 def _env(mode: str) -> dict[str, str]:
-    clean = {k: v for k, v in os.environ.items()
-             if k not in ("SPLT_BENCH_MALLOC", "MALLOC_MMAP_MAX_", "MALLOC_TRIM_THRESHOLD_")}
+    clean = {k: v for k, v in os.environ.items() if k not in ("SPLT_BENCH_MALLOC", *memory.ENV)}
     return {**clean, **MODES[mode]}
 
 
 def _work(kind: str, mode: str, rounds: int) -> dict:
-    out = subprocess.run([sys.executable, "-c", WORK, kind, str(rounds)], env=_env(mode),
+    out = subprocess.run([sys.executable, "-c", WORK, kind, str(rounds), str(HERE)], env=_env(mode),
                          capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 

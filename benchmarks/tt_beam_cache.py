@@ -54,6 +54,20 @@ class InPlaceCache(gpt.PrefixKVCache):
         return self.k[layer][:, :, :start + T], self.v[layer][:, :, :start + T]
 
 
+def untrained_tt(obs_dim: int, act_dim: int, episodes: int) -> tuple[TT, torch.Tensor]:
+    """An untrained ``cpu``-recipe TT (seed 0) whose discretiser spans [-1, 1], and a random full
+    5-step context of token ids (episodes, 5 transitions + an observation)."""
+    torch.manual_seed(0)
+    model = TT(TTConfig(obs_dim=obs_dim, act_dim=act_dim, **recipe("tt", "cpu")[0])).eval()
+    mc = model.cfg
+    model.discretiser.edges.copy_(
+        torch.linspace(-1, 1, mc.n_bins + 1).repeat(mc.transition_dim, 1))
+    length = mc.transition_dim * 5 + mc.obs_dim
+    context = (torch.randint(0, mc.n_bins, (episodes, length))
+               + (torch.arange(length) % mc.transition_dim) * mc.n_bins)
+    return model, context
+
+
 def decide(model, context, cfg, cache):
     tt_beam.PrefixKVCache = cache
     try:
@@ -71,14 +85,7 @@ def main() -> None:
     figures = {"torch_threads": 1, "cpu_capability": torch.backends.cpu.get_cpu_capability(),
                "rounds": args.rounds, "beam_width": 128, "n_expand": 2, "horizon": 5}
     for name, (obs_dim, act_dim, episodes) in SHAPES.items():
-        torch.manual_seed(0)
-        model = TT(TTConfig(obs_dim=obs_dim, act_dim=act_dim, **recipe("tt", "cpu")[0])).eval()
-        mc = model.cfg
-        model.discretiser.edges.copy_(
-            torch.linspace(-1, 1, mc.n_bins + 1).repeat(mc.transition_dim, 1))
-        length = mc.transition_dim * 5 + mc.obs_dim
-        context = (torch.randint(0, mc.n_bins, (episodes, length))
-                   + (torch.arange(length) % mc.transition_dim) * mc.n_bins)
+        model, context = untrained_tt(obs_dim, act_dim, episodes)
         for label, cfg in (("tt", BeamConfig()), ("tt_a", BeamConfig(**AGGRESSIVE))):
             plans = {c: decide(model, context, cfg, c)
                      for c in (gpt.PrefixKVCache, InPlaceCache)}
