@@ -498,6 +498,10 @@ def train(
     bf16: Annotated[bool | None, typer.Option(help="override the recipe's bf16 autocast")]
     = None,
     threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
+    dropout_masks: Annotated[str | None, typer.Option(
+        help="override the recipe's dropout masks: lanes (the cpu recipes, faster) or "
+             "bernoulli (torch's: the paper recipe, and every run whose config has no "
+             "dropout_masks)")] = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
     eval_every: Annotated[int | None, typer.Option(
         help="score the model on the task's tuning seeds every N updates (and at the end) "
@@ -528,7 +532,7 @@ def train(
         curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
     fields = parse_params(model_options.split(":"), model_options) if model_options else {}
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
-               curve, eval_every or 0, fields)
+               curve, eval_every or 0, fields, dropout_masks)
     logs = meta["final_logs"]
     if meta.get("untrained_plan_steps"):
         out.print(f"[yellow]note: the planner's last {meta['untrained_plan_steps']} steps lie "

@@ -27,6 +27,21 @@ class Interrupt(Exception):
     pass
 
 
+def interrupted_at_update(n, model, kind, windows, cfg, out, meta, monkeypatch):
+    """Train until update ``n``'s loss raises (a crash mid-run): out keeps the last state."""
+    real_loss, calls = model.loss, []
+
+    def flaky(batch):
+        calls.append(1)
+        if len(calls) == n:
+            raise Interrupt
+        return real_loss(batch)
+
+    monkeypatch.setattr(model, "loss", flaky)
+    with pytest.raises(Interrupt):
+        train(model, kind, windows, cfg, out, meta, progress=False)
+
+
 def test_every_registered_kind_is_covered():
     assert set(TINY) == set(registry.KINDS)
 
@@ -70,17 +85,7 @@ def test_model_contract(kind, small_dataset, toy_spec, tmp_path, monkeypatch):
     assert all(r.failure is None and r.clipped_actions == 0 and r.length > 0 for r in records)
     # interrupted after update 9 (last training state: step 8), resumed: the same weights
     model, windows = tiny(kind, dataset)
-    real_loss, calls = model.loss, []
-
-    def flaky(batch):
-        calls.append(1)
-        if len(calls) == 10:
-            raise Interrupt
-        return real_loss(batch)
-
-    monkeypatch.setattr(model, "loss", flaky)
-    with pytest.raises(Interrupt):
-        train(model, kind, windows, CFG, tmp_path / "resumed", meta, progress=False)
+    interrupted_at_update(10, model, kind, windows, CFG, tmp_path / "resumed", meta, monkeypatch)
     assert checkpoint.latest_training_state(tmp_path / "resumed").name == "step-0000008"
     # a model of another config (same weight shapes) does not resume it
     other, windows = tiny(kind, dataset)

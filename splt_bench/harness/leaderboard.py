@@ -38,7 +38,7 @@ from splt_bench.core.resources import data_dir, datasets_dir
 from splt_bench.core.versions import SCORING_VERSION
 from splt_bench.harness.metrics import across_seeds
 from splt_bench.harness.results import load_results
-from splt_bench.models.config import RUNTIME_ONLY, with_defaults
+from splt_bench.models.config import RUNTIME_ONLY, SAME_DISTRIBUTION, with_defaults
 from splt_bench.models.registry import KINDS
 
 COLUMNS = (  # (summary key, header, decimals)
@@ -129,8 +129,10 @@ def _unversioned(name: str) -> str:
 
 
 def group_key(results: dict[str, Any]) -> str:
-    """What makes runs one row: all but the training seed and runtime-only settings (for a
-    user-labelled agent, the label stands for its parameters and config)."""
+    """What makes runs one row: all but the training seed, runtime-only settings and those that
+    change the weights but not their distribution (the dropout masks' generator, like the CPU a
+    run trained on); for a user-labelled agent, the label stands for its parameters and
+    config."""
     agent = results["agent"]
     config = dict(agent["config"])
     if config.get("kind") in KINDS and isinstance(config.get("model"), dict):
@@ -138,7 +140,7 @@ def group_key(results: dict[str, Any]) -> str:
         config["model"] = with_defaults(KINDS[config["kind"]].classes()[1], config["model"])
     if isinstance(config.get("train"), dict):
         config["train"] = {k: v for k, v in config["train"].items()
-                           if k not in (*RUNTIME_ONLY, "seed")}
+                           if k not in (*RUNTIME_ONLY, *SAME_DISTRIBUTION, "seed")}
     same = {"source": agent["source"], "name": agent["name"], "label": agent["label"]}
     if agent.get("label_source") != "user":
         # a label given with `score --label` names the configuration: its runs (checkpoints of

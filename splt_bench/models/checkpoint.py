@@ -25,6 +25,7 @@ from safetensors.torch import load_file, save_file
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.io import atomic_write, atomic_write_json, read_json
 from splt_bench.models import registry
+from splt_bench.models.config import LEGACY_TRAIN
 
 TRAINING_STATES = "checkpoints"
 # bounds on a checkpoint's config, checked before anything is allocated (configs are untrusted)
@@ -165,11 +166,22 @@ def latest_training_state(out: Path) -> Path | None:
     return states[-1] if states else None
 
 
+def training_state_identity(path: Path) -> dict[str, Any]:
+    """The settings a training state was saved under (model config and optimisation), with the
+    settings that older states lack at the values they trained with (``LEGACY_TRAIN``)."""
+    state = read_json(path / "state.json", "training state")
+    identity = state.get("identity") if isinstance(state, dict) else None
+    if not isinstance(identity, dict):
+        raise CheckpointError(f"{path}: a training state without its settings; use another "
+                              "--out or delete the folder")
+    return {**LEGACY_TRAIN, **identity}
+
+
 def load_training_state(path: Path, model: torch.nn.Module, optimiser: torch.optim.Optimizer,
                         sampler: torch.Generator, kind: str,
                         identity: dict[str, Any]) -> tuple[int, list[dict[str, Any]]]:
     state = json.loads((path / "state.json").read_text())
-    if state["kind"] != kind or state["identity"] != identity:
+    if state["kind"] != kind or training_state_identity(path) != identity:
         raise CheckpointError(f"{path}: a training run with another config; use another --out "
                               "or delete the folder")
     model.load_state_dict(load_file(str(path / "model.safetensors")))

@@ -9,6 +9,16 @@ from typing import Any
 
 # training settings that do not change the weights: ignored by resume checks and run grouping
 RUNTIME_ONLY = ("checkpoint_every", "threads")
+# settings that change the weights but not their distribution (like the CPU a run trains on):
+# ignored by run grouping and by the finished-run check, kept by resume (a run continues with
+# the masks it started with)
+SAME_DISTRIBUTION = ("dropout_masks",)
+# what a training setting was before it became one: stored configs and training states written
+# earlier lack the field and trained this way
+LEGACY_TRAIN = {"dropout_masks": "bernoulli"}
+# how dropout draws its masks (splt_bench.models.gpt): torch's per-element Bernoulli draws, or
+# 16-bit lanes of random 64-bit words (lane_dropout)
+DROPOUT_MASKS = ("bernoulli", "lanes")
 
 
 def with_defaults(cfg_cls: type, stored: Any) -> Any:
@@ -34,6 +44,7 @@ class TrainConfig:
     schedule: str = "constant"     # "constant" or "cosine" (to min_lr_frac x lr) after warmup
     min_lr_frac: float = 0.1
     bf16: bool = False             # bf16 autocast on the CPU
+    dropout_masks: str = "bernoulli"   # "bernoulli" (torch's) or "lanes" (models.gpt, faster)
     seed: int = 0
     checkpoint_every: int = 500
     threads: int | None = None     # torch intra-op threads (None: torch's default)

@@ -3,6 +3,16 @@
 Pre-LN blocks: x + attn(LN(x)), then x + MLP(LN(x)) with a 4x GELU MLP; a final LayerNorm. The
 attention is causal or full (the SPLT encoders), and can decode incrementally with a
 :class:`KVCache` holding each layer's keys and values.
+
+Dropout masks come one of two ways (:data:`DROPOUT_MASKS`, chosen per training run by
+``TrainConfig.dropout_masks`` through :func:`use_dropout_masks`): ``"bernoulli"``, torch's own
+``F.dropout`` and the attention dropout inside ``scaled_dot_product_attention`` (one Bernoulli
+draw per element: the paper recipe, and every run whose config has no ``dropout_masks``), or
+``"lanes"`` (:func:`lane_dropout`, the ``cpu`` recipes: the same inverted dropout with its keep
+mask cut from 16-bit lanes of random 64-bit words, about 3x faster to draw on CPU, and the
+training attention written out, :func:`_lane_attention`). Both draw from torch's global
+generator, so a seeded run is reproducible either way; the two give different masks, hence
+different weights from the same seed.
 """
 
 from __future__ import annotations
@@ -12,6 +22,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 from torch import nn
+
+from splt_bench.models.config import DROPOUT_MASKS
 
 
 @dataclass
@@ -155,6 +167,68 @@ class PrefixKVCache(KVCache):
         return y.transpose(1, 2).reshape(B, H, 1, D) + p_own @ own_v
 
 
+_WORD_MIN = torch.iinfo(torch.int64).min
+
+
+def _lane_keep(shape: torch.Size, p: float, dtype: torch.dtype, device: torch.device
+               ) -> torch.Tensor:
+    """A 0/1 keep mask of ``shape``, cut from 16-bit lanes of random int64 words drawn from
+    torch's global generator: an element is dropped where its lane (as int16) is below
+    ``-32768 + round(65536 p)``, so the drop rate is ``round(65536 p) / 65536`` (0.1 ->
+    0.100006). One word per 4 elements instead of one Bernoulli draw per element."""
+    n = shape.numel()
+    words = torch.empty((n + 3) // 4, dtype=torch.int64, device=device).random_(_WORD_MIN, None)
+    lanes = words.view(torch.int16)[:n].view(shape)
+    return (lanes >= -32768 + round(65536 * p)).to(dtype)
+
+
+def lane_dropout(x: torch.Tensor, p: float) -> torch.Tensor:
+    """Inverted dropout (zero with probability p, else scale by 1 / (1 - p)) with a
+    :func:`_lane_keep` mask; differentiable in ``x`` like ``F.dropout``."""
+    if p <= 0.0:
+        return x
+    if p >= 1.0:
+        return x * 0.0
+    return x * _lane_keep(x.shape, p, x.dtype, x.device).mul_(1.0 / (1.0 - p))
+
+
+def _dropout(x: torch.Tensor, p: float, masks: str) -> torch.Tensor:
+    """Training-mode dropout with the run's masks (:data:`DROPOUT_MASKS`)."""
+    return lane_dropout(x, p) if masks == "lanes" else F.dropout(x, p, True)
+
+
+def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
+                    dropout: float) -> torch.Tensor:
+    """Training attention with a :func:`_lane_keep` mask on the weights, written out: scaled
+    scores (the causal mask added inside the batched product), softmax, dropout, weighted
+    values; (B, H, T, D) queries over (B, H, L, D) keys and values -> (B, H, T, D). The scale
+    sits on the queries and the 1 / (1 - p) on the output, which are smaller than the
+    (B, H, T, L) weights, so each of those passes costs less."""
+    B, H, T, D = q.shape
+    L = k.shape[2]
+    q = (q * D ** -0.5).reshape(B * H, T, D)
+    k_t = k.reshape(B * H, L, D).transpose(1, 2)                       # (B H, D, L)
+    if causal:   # an added -inf above the diagonal: its backward passes the gradient through
+        bias = torch.full((T, L), float("-inf"), dtype=q.dtype, device=q.device).triu(L - T + 1)
+        scores = torch.baddbmm(bias, q, k_t)                           # (B H, T, L)
+    else:
+        scores = q @ k_t
+    if not 0.0 < dropout < 1.0:
+        raise ValueError(f"attention dropout {dropout} should be in (0, 1)")
+    weights = scores.softmax(-1) * _lane_keep(scores.shape, dropout, scores.dtype, q.device)
+    y = (weights @ v.reshape(B * H, L, -1)) * (1.0 / (1.0 - dropout))
+    return y.view(B, H, T, -1)
+
+
+def use_dropout_masks(model: nn.Module, masks: str) -> None:
+    """Train every GPT inside ``model`` with ``masks`` (one of :data:`DROPOUT_MASKS`)."""
+    if masks not in DROPOUT_MASKS:
+        raise ValueError(f"dropout_masks = {masks!r} should be one of {DROPOUT_MASKS}")
+    for module in model.modules():
+        if isinstance(module, GPT):
+            module.dropout_masks = masks
+
+
 def attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
               dropout: float = 0.0) -> torch.Tensor:
     """SDPA of (B, H, T, D) queries over (B, H, L, D) keys; causal queries sit at the end."""
@@ -183,7 +257,7 @@ class SelfAttention(nn.Module):
         self.resid_drop = nn.Dropout(cfg.dropout)
 
     def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None = None,
-                layer: int = 0) -> torch.Tensor:
+                layer: int = 0, masks: str = "bernoulli") -> torch.Tensor:
         # the submodules' own functions on their parameters, called directly: the planner's
         # small steps pay per Python call (same ops, same order, same random draws)
         B, T, E = x.shape
@@ -191,10 +265,12 @@ class SelfAttention(nn.Module):
             B, T, 3, self.n_head, E // self.n_head).permute(2, 0, 3, 1, 4).unbind(0)
         if cache is not None:                            # q, k, v: (B, H, T, E / H)
             y = cache.attend(layer, q, k, v, causal)
+        elif self.training and self.dropout > 0.0 and masks == "lanes":
+            y = _lane_attention(q, k, v, causal, self.dropout)
         else:
             y = attention(q, k, v, causal, self.dropout if self.training else 0.0)
         y = F.linear(y.transpose(1, 2).reshape(B, T, E), self.proj.weight, self.proj.bias)
-        return F.dropout(y, self.resid_drop.p, True) if self.training else y   # (B, T, E)
+        return _dropout(y, self.resid_drop.p, masks) if self.training else y   # (B, T, E)
 
 
 class Block(nn.Module):
@@ -205,16 +281,19 @@ class Block(nn.Module):
         self.mlp = nn.Sequential(nn.Linear(cfg.n_embd, 4 * cfg.n_embd), nn.GELU(),
                                  nn.Linear(4 * cfg.n_embd, cfg.n_embd), nn.Dropout(cfg.dropout))
 
-    def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None, layer: int):
-        x = x + self.attn.forward(_layer_norm(self.ln1, x), causal, cache, layer)
+    def forward(self, x: torch.Tensor, causal: bool, cache: KVCache | None, layer: int,
+                masks: str = "bernoulli"):
+        x = x + self.attn.forward(_layer_norm(self.ln1, x), causal, cache, layer, masks)
         fc, _, out, drop = self.mlp                      # Linear, GELU (exact), Linear, Dropout
         y = F.linear(F.gelu(F.linear(_layer_norm(self.ln2, x), fc.weight, fc.bias)),
                      out.weight, out.bias)
-        return x + (F.dropout(y, drop.p, True) if self.training else y)
+        return x + (_dropout(y, drop.p, masks) if self.training else y)
 
 
 class GPT(nn.Module):
     """A stack of blocks over token embeddings (B, T, E) -> hidden states (B, T, E)."""
+
+    dropout_masks = "bernoulli"           # set per training run by use_dropout_masks
 
     def __init__(self, cfg: GPTConfig) -> None:
         super().__init__()
@@ -225,10 +304,11 @@ class GPT(nn.Module):
 
     def forward(self, x: torch.Tensor, causal: bool = True,
                 cache: KVCache | None = None) -> torch.Tensor:
+        masks = self.dropout_masks
         if self.training:
-            x = F.dropout(x, self.drop.p, True)
+            x = _dropout(x, self.drop.p, masks)
         for i, block in enumerate(self.blocks):
-            x = block.forward(x, causal, cache, i)
+            x = block.forward(x, causal, cache, i, masks)
         return _layer_norm(self.ln_f, x)
 
     def new_cache(self) -> KVCache:

@@ -16,7 +16,7 @@ from splt_bench.core.io import exclusive
 from splt_bench.core.versions import __version__
 from splt_bench.data import load
 from splt_bench.models import registry
-from splt_bench.models.config import TrainConfig
+from splt_bench.models.config import DROPOUT_MASKS, TrainConfig
 from splt_bench.models.train import Evaluate, finished_run, native_bf16, train
 from splt_bench.tasks.registry import get_spec
 
@@ -91,7 +91,8 @@ def task_recipe(spec, kind: str, recipe: str, overrides: dict[str, Any], base: T
 def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu",
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
         progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0,
-        model_fields: dict[str, Any] | None = None) -> dict[str, Any]:
+        model_fields: dict[str, Any] | None = None, dropout_masks: str | None = None
+        ) -> dict[str, Any]:
     """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
     its metadata with ``already_trained`` (before the windows are built). ``model_fields``
     override the model config (the task's ``[models.<kind>]`` values and the recipe's)."""
@@ -112,6 +113,11 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
         changes["bf16"] = False     # a recipe's bf16 holds where the CPU computes it natively
     if threads is not None:
         changes["threads"] = threads
+    if dropout_masks is not None:
+        if dropout_masks not in DROPOUT_MASKS:
+            raise SpltBenchError(f"--dropout-masks {dropout_masks!r} should be one of "
+                                 f"{', '.join(DROPOUT_MASKS)}")
+        changes["dropout_masks"] = dropout_masks
     cfg = dataclasses.replace(base, **changes)
     mcfg = covering_window(model_config(kind, spec.id, spec.obs_dim, spec.action_dim, overrides),
                            "window" in user_fields)

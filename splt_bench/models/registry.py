@@ -15,7 +15,11 @@ Recipes:
   shallower stack, a higher learning rate with warmup and cosine decay, fewer updates, bf16
   autocast where the CPU computes bf16 natively (AVX512-BF16 or AMX; ``native_bf16``), else
   fp32: emulated bf16 trained 7x slower than fp32 on an AVX2 machine (``benchmarks/``). A run
-  records the choice in its config; ``--bf16`` / ``--no-bf16`` force it.
+  records the choice in its config; ``--bf16`` / ``--no-bf16`` force it. Dropout masks are
+  ``lanes`` (:func:`splt_bench.models.gpt.lane_dropout`: drawn 4 to a random 64-bit word);
+  runs whose config has no ``dropout_masks`` (every run before 2026-12-20's change) drew torch's
+  per-element Bernoulli masks (``benchmarks/dropout-masks.json`` has the speed; the leaderboard
+  puts both in one row, ``--dropout-masks bernoulli`` retrains the old way).
 * ``nocrash``: the ``cpu`` recipe with the NoCrash settings where they differ. BC trains for
   9,000 updates: its learning curve on the NoCrash v2 tuning seeds was still rising at the end of
   the 3,000-update ``cpu`` recipe (28 / 48 / 64 % success), and the 9,000-update run reached
@@ -55,7 +59,8 @@ class ModelKind:
 
 
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
-_CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True)
+_CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True,
+                   dropout_masks="lanes")
 _SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
 _NOCRASH_9K = dataclasses.replace(_CPU, updates=9000)   # BC's and SPLT's NoCrash v2 curves
 _SEQUENCE_9K = {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}

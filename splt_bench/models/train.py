@@ -13,7 +13,7 @@ import json
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +24,14 @@ from tqdm import tqdm
 from splt_bench.core.io import read_json
 from splt_bench.models import checkpoint
 from splt_bench.models.checkpoint import config_of
-from splt_bench.models.config import RUNTIME_ONLY, TrainConfig, with_defaults
-from splt_bench.models.gpt import param_groups
+from splt_bench.models.config import (
+    LEGACY_TRAIN,
+    RUNTIME_ONLY,
+    SAME_DISTRIBUTION,
+    TrainConfig,
+    with_defaults,
+)
+from splt_bench.models.gpt import param_groups, use_dropout_masks
 
 
 def native_bf16() -> bool:
@@ -52,7 +58,9 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
     """The metadata of a finished run of these settings in ``out``; None when there is none.
 
     A finished checkpoint trained with other settings (model, optimisation, seed or dataset) is
-    an error: training over it would lose it. ``fit`` calls this before it builds the windows.
+    an error: training over it would lose it; one that differs only in ``SAME_DISTRIBUTION``
+    settings (its dropout masks) is a finished run of this configuration. ``fit`` calls this
+    before it builds the windows.
     """
     config_file, meta_file = out / "config.json", out / "train_meta.json"
     if not (config_file.is_file() and meta_file.is_file()):
@@ -62,8 +70,9 @@ def finished_run(out: Path, model: torch.nn.Module, kind: str, cfg: TrainConfig,
     wanted = json.loads(json.dumps({"kind": kind, "model": config_of(model),
                                     "train": {**_resume_identity(cfg), "updates": cfg.updates},
                                     "dataset": meta.get("dataset")}))
-    done_train = {k: v for k, v in done_config.get("train", {}).items()
-                  if k not in RUNTIME_ONLY}
+    done_train = {k: v for k, v in {**LEGACY_TRAIN, **done_config.get("train", {})}.items()
+                  if k not in (*RUNTIME_ONLY, *SAME_DISTRIBUTION)}
+    wanted["train"] = {k: v for k, v in wanted["train"].items() if k not in SAME_DISTRIBUTION}
     found = {"kind": done_config.get("kind"),
              "model": with_defaults(type(model.cfg), done_config.get("model")),
              "train": done_train, "dataset": done_meta.get("dataset")}
@@ -108,9 +117,12 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
     sampler = torch.Generator().manual_seed(cfg.seed)
     start, history = 0, []
     latest = checkpoint.latest_training_state(out)
-    if latest is not None:
+    if latest is not None:     # an interrupted run continues with the dropout masks it began with
+        stored = checkpoint.training_state_identity(latest)
+        cfg = replace(cfg, **{k: stored[k] for k in SAME_DISTRIBUTION})
         start, history = checkpoint.load_training_state(
             latest, model, optimiser, sampler, kind, _run_identity(model, cfg))
+    use_dropout_masks(model, cfg.dropout_masks)
     model.train()
     bar = tqdm(total=cfg.updates, initial=start, desc=f"train {kind}", unit="upd",
                disable=not progress, dynamic_ncols=True)

@@ -1,0 +1,143 @@
+"""Training speed with torch's dropout masks against lane masks (``TrainConfig.dropout_masks``).
+
+    python benchmarks/dropout_masks.py --json benchmarks/dropout-masks.json
+
+Each workload runs the real training loop (``splt_bench.models.train.train``) of a ``cpu``-recipe
+model on one torch thread, with the command line's malloc settings
+(:func:`splt_bench.core.memory.keep_freed_memory`): BC, DT, TT and SPLT on the toy dataset
+(``--dataset``, 256 windows a batch), and TT at highway-leaderboard-v2's shape (39 observation
+dims, 2 action dims: 430 tokens a window) on random windows, where torch's attention dropout
+keeps ``scaled_dot_product_attention`` off its fused kernel. ``"bernoulli"`` is torch's
+per-element draw (``F.dropout`` and SDPA's own attention dropout), ``"lanes"`` the shipped
+``cpu`` recipe's (:func:`splt_bench.models.gpt.lane_dropout`). Rounds alternate the two, so a
+drifting machine moves both alike; a figure is the median over rounds of the seconds per update
+(each round: ``--updates`` updates after 2 untimed ones), and the ratio is bernoulli / lanes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import platform
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from splt_bench.core.io import atomic_write_json
+from splt_bench.core.memory import keep_freed_memory
+from splt_bench.data import load
+from splt_bench.models import checkpoint, registry
+from splt_bench.models.recipes import covering_window, model_config
+from splt_bench.models.train import train
+from splt_bench.tasks.registry import get_spec
+
+MASKS = ("bernoulli", "lanes")
+
+
+def toy_workload(kind: str, dataset_path: Path):
+    dataset = load(dataset_path)
+    spec = get_spec(dataset.task_id)
+    overrides, cfg = registry.recipe(kind, "cpu")
+    mcfg = covering_window(model_config(kind, spec.id, spec.obs_dim, spec.action_dim, overrides),
+                           False)
+    windows = dataset.windows(mcfg.window, mcfg.gamma)
+    stats = None if kind == "tt" else dataset.stats(mcfg.gamma)
+    return mcfg, windows, stats, cfg
+
+
+def highway_tt_workload(n: int = 2048):
+    overrides, cfg = registry.recipe("tt", "cpu")
+    spec = get_spec("highway-leaderboard-v2")
+    mcfg = model_config("tt", spec.id, spec.obs_dim, spec.action_dim, overrides)
+    g = np.random.default_rng(0)
+    k = mcfg.window
+    windows = {"observations": g.normal(size=(n, k, mcfg.obs_dim)).astype(np.float32),
+               "actions": g.normal(size=(n, k, mcfg.act_dim)).astype(np.float32),
+               "rewards": g.normal(size=(n, k)).astype(np.float32),
+               "values": g.normal(size=(n, k)).astype(np.float32),
+               "mask": np.ones((n, k), dtype=np.float32)}
+    return mcfg, windows, None, cfg
+
+
+def seconds_per_update(kind, mcfg, windows, stats, cfg, masks: str, updates: int) -> float:
+    """Train a fresh model for 2 + ``updates`` updates; the time of the last ``updates``."""
+    torch.manual_seed(0)
+    model = checkpoint.build(kind, dataclasses.asdict(mcfg), kind)
+    if kind == "tt":
+        model.fit_discretiser(windows)
+    else:
+        model.norm.set(stats)
+    stamps: list[float] = []
+    real_loss = model.loss
+
+    def timed_loss(batch):
+        stamps.append(time.perf_counter())
+        return real_loss(batch)
+
+    model.loss = timed_loss
+    run = dataclasses.replace(cfg, updates=2 + updates, dropout_masks=masks, bf16=False,
+                              threads=1, checkpoint_every=10**9)
+    with tempfile.TemporaryDirectory() as out:
+        train(model, kind, windows, run, Path(out) / "run", {}, progress=False)
+        end = time.perf_counter()
+    # from the first timed update's loss to the end of the loop (its final save is milliseconds)
+    return (end - stamps[2]) / updates
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--dataset", default="data/brake-or-go-v1", type=Path)
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--updates", type=int, default=20, help="timed updates per toy round")
+    ap.add_argument("--highway-updates", type=int, default=2,
+                    help="timed updates per highway TT round (0: skip it)")
+    ap.add_argument("--json")
+    args = ap.parse_args()
+    keep_freed_memory()
+    torch.set_num_threads(1)
+    workloads = {f"{kind} toy": (kind, toy_workload(kind, args.dataset), args.updates)
+                 for kind in ("bc", "dt", "tt", "splt")}
+    if args.highway_updates:
+        workloads["tt highway-v2 shape"] = ("tt", highway_tt_workload(), args.highway_updates)
+    rows = []
+    for name, (kind, work, updates) in workloads.items():
+        times: dict[str, list[float]] = {m: [] for m in MASKS}
+        for _ in range(args.rounds):
+            for masks in MASKS:
+                times[masks].append(seconds_per_update(kind, *work, masks, updates))
+        med = {m: statistics.median(v) for m, v in times.items()}
+        recipe_updates = work[3].updates
+        row = {"workload": name, "kind": kind, "updates_timed": updates,
+               "s_per_update": med, "all_s_per_update": times,
+               "updates_per_s": {m: 1 / s for m, s in med.items()},
+               "ratio": med["bernoulli"] / med["lanes"],
+               "recipe_updates": recipe_updates,
+               "recipe_hours": {m: recipe_updates * s / 3600 for m, s in med.items()}}
+        rows.append(row)
+        print(f"{name:22s} bernoulli {med['bernoulli']:7.3f} s/update   lanes "
+              f"{med['lanes']:7.3f} s/update   {row['ratio']:.2f}x   ({recipe_updates:,} updates:"
+              f" {row['recipe_hours']['bernoulli']:.2f} h -> {row['recipe_hours']['lanes']:.2f} h)",
+              flush=True)
+    report = {"what": __doc__.split("\n")[0], "rounds": args.rounds, "threads": 1,
+              "dataset": str(args.dataset), "rows": rows, "torch": torch.__version__,
+              "machine": platform.machine(), "cpu": _cpu_name()}
+    if args.json:
+        atomic_write_json(Path(args.json), report)
+
+
+def _cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor()
+
+
+if __name__ == "__main__":
+    main()
