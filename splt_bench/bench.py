@@ -192,7 +192,7 @@ def bench_planner(repeats: int = 30, train_updates: int = 8, warmup: int = 3,
     for the ``cpu`` recipe's model (the shipped reference size), the paper's size, the ``cpu``
     model planning ``batch`` episodes (100) in one batch (as when scoring) and at h 10
     (``h10_``, the MuJoCo tasks' horizon); and training throughput of the ``cpu`` recipe's model
-    in fp32 and bf16."""
+    (with its dropout masks) in fp32 and bf16."""
     import torch
 
     from splt_bench.agents.splt_search import plan
@@ -224,7 +224,11 @@ def bench_planner(repeats: int = 30, train_updates: int = 8, warmup: int = 3,
                         f"{prefix}naive_ms": round(naive, 2),
                         f"{prefix}ratio": round(naive / cached, 2)})
 
+    from splt_bench.models.gpt import use_dropout_masks
+
     model = SPLT(SPLTConfig(**cpu_overrides))
+    use_dropout_masks(model, cpu_train.dropout_masks)       # the recipe's, as `train` does
+    figures["train_dropout_masks"] = cpu_train.dropout_masks
     batch_size = cpu_train.batch_size
     batch = {"observations": torch.randn(batch_size, 10, 4),
              "actions": torch.randn(batch_size, 10, 1),
