@@ -142,3 +142,8 @@ def test_train_takes_the_masks_from_the_command_line(small_dataset, tmp_path):
     with pytest.raises(SpltBenchError, match="--dropout-masks 'coin' should be one of"):
         fit("dt", small_dataset, 0, tmp_path / "bad", updates=2, progress=False,
             dropout_masks="coin")
+    from splt_bench.models.gpt import use_dropout_masks
+    from splt_bench.models.tt import TT, TTConfig
+
+    with pytest.raises(SpltBenchError, match="dropout_masks = 'coin' should be one of"):
+        use_dropout_masks(TT(TTConfig(n_layer=1, n_head=1, n_embd=8)), "coin")   # a bad state

@@ -23,6 +23,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from splt_bench.core.errors import SpltBenchError
 from splt_bench.models.config import DROPOUT_MASKS
 
 
@@ -222,8 +223,9 @@ def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: b
 
 def use_dropout_masks(model: nn.Module, masks: str) -> None:
     """Train every GPT inside ``model`` with ``masks`` (one of :data:`DROPOUT_MASKS`)."""
-    if masks not in DROPOUT_MASKS:
-        raise ValueError(f"dropout_masks = {masks!r} should be one of {DROPOUT_MASKS}")
+    if masks not in DROPOUT_MASKS:      # a training state's or recipe's value: untrusted
+        raise SpltBenchError(f"dropout_masks = {masks!r} should be one of "
+                             f"{', '.join(DROPOUT_MASKS)}")
     for module in model.modules():
         if isinstance(module, GPT):
             module.dropout_masks = masks
