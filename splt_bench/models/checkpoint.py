@@ -166,10 +166,7 @@ def latest_training_state(out: Path) -> Path | None:
     return states[-1] if states else None
 
 
-def training_state_identity(path: Path) -> dict[str, Any]:
-    """The settings a training state was saved under (model config and optimisation), with the
-    settings that older states lack at the values they trained with (``LEGACY_TRAIN``)."""
-    state = read_json(path / "state.json", "training state")
+def _identity(state: Any, path: Path) -> dict[str, Any]:
     identity = state.get("identity") if isinstance(state, dict) else None
     if not isinstance(identity, dict):
         raise CheckpointError(f"{path}: a training state without its settings; use another "
@@ -177,11 +174,17 @@ def training_state_identity(path: Path) -> dict[str, Any]:
     return {**LEGACY_TRAIN, **identity}
 
 
+def training_state_identity(path: Path) -> dict[str, Any]:
+    """The settings a training state was saved under (model config and optimisation), with the
+    settings that older states lack at the values they trained with (``LEGACY_TRAIN``)."""
+    return _identity(read_json(path / "state.json", "training state"), path)
+
+
 def load_training_state(path: Path, model: torch.nn.Module, optimiser: torch.optim.Optimizer,
                         sampler: torch.Generator, kind: str,
                         identity: dict[str, Any]) -> tuple[int, list[dict[str, Any]]]:
     state = json.loads((path / "state.json").read_text())
-    if state["kind"] != kind or training_state_identity(path) != identity:
+    if state["kind"] != kind or _identity(state, path) != identity:
         raise CheckpointError(f"{path}: a training run with another config; use another --out "
                               "or delete the folder")
     model.load_state_dict(load_file(str(path / "model.safetensors")))

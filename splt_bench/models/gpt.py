@@ -205,6 +205,8 @@ def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: b
     values; (B, H, T, D) queries over (B, H, L, D) keys and values -> (B, H, T, D). The scale
     sits on the queries and the 1 / (1 - p) on the output, which are smaller than the
     (B, H, T, L) weights, so each of those passes costs less."""
+    if not 0.0 < dropout < 1.0:
+        raise ValueError(f"attention dropout {dropout} should be in (0, 1)")
     B, H, T, D = q.shape
     L = k.shape[2]
     q = (q * D ** -0.5).reshape(B * H, T, D)
@@ -214,8 +216,6 @@ def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: b
         scores = torch.baddbmm(bias, q, k_t)                           # (B H, T, L)
     else:
         scores = q @ k_t
-    if not 0.0 < dropout < 1.0:
-        raise ValueError(f"attention dropout {dropout} should be in (0, 1)")
     weights = scores.softmax(-1) * _lane_keep(scores.shape, dropout, scores.dtype, q.device)
     y = (weights @ v.reshape(B * H, L, -1)) * (1.0 / (1.0 - dropout))
     return y.view(B, H, T, -1)
