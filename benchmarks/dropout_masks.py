@@ -1,17 +1,21 @@
 """Training speed with torch's dropout masks against lane masks (``TrainConfig.dropout_masks``).
 
-    python benchmarks/dropout_masks.py --json benchmarks/dropout-masks.json
+    python benchmarks/dropout_masks.py --json benchmarks/dropout-masks-blocks.json
 
 Each workload runs the real training loop (``splt_bench.models.train.train``) of a ``cpu``-recipe
 model on one torch thread, with the command line's malloc settings
 (:func:`splt_bench.core.memory.keep_freed_memory`): BC, DT, TT and SPLT on the toy dataset
-(``--dataset``, 256 windows a batch), and TT at highway-leaderboard-v2's shape (39 observation
-dims, 2 action dims: 430 tokens a window) on random windows, where torch's attention dropout
-keeps ``scaled_dot_product_attention`` off its fused kernel. ``"bernoulli"`` is torch's
-per-element draw (``F.dropout`` and SDPA's own attention dropout), ``"lanes"`` the shipped
-``cpu`` recipe's (:func:`splt_bench.models.gpt.lane_dropout`). Rounds alternate the two, so a
-drifting machine moves both alike; a figure is the median over rounds of the seconds per update
-(each round: ``--updates`` updates after 2 untimed ones), and the ratio is bernoulli / lanes.
+(``--dataset``, 256 windows a batch), and TT at the shapes of hopper-v2 (11 observation dims,
+3 action dims: 160 tokens a window) and highway-leaderboard-v2 (39 and 2: 430 tokens) on random
+windows, where torch's attention dropout keeps ``scaled_dot_product_attention`` off its fused
+kernel. ``"bernoulli"`` is torch's per-element draw (``F.dropout`` and SDPA's own attention
+dropout), ``"lanes"`` the lane masks (:func:`splt_bench.models.gpt.lane_dropout`) with the
+whole-window attention written out, ``"lane-blocks"`` the shipped ``cpu`` recipe's: lanes, with
+windows of 96 tokens or more attending block by block (``_BlockedAttention``; the toy models'
+windows are shorter, so there it runs the same code as ``lanes``). Rounds alternate the masks,
+so a drifting machine moves them alike; a figure is the median over rounds of the seconds per
+update (each round: ``--updates`` updates after 2 untimed ones), and a ratio is bernoulli's
+time over the other's (``ratio``: over lanes).
 """
 
 from __future__ import annotations
@@ -35,7 +39,7 @@ from splt_bench.models.recipes import covering_window, model_config
 from splt_bench.models.train import train
 from splt_bench.tasks.registry import get_spec
 
-MASKS = ("bernoulli", "lanes")
+MASKS = ("bernoulli", "lanes", "lane-blocks")
 
 
 def toy_workload(kind: str, dataset_path: Path):
@@ -49,9 +53,10 @@ def toy_workload(kind: str, dataset_path: Path):
     return mcfg, windows, stats, cfg
 
 
-def highway_tt_workload(n: int = 2048):
+def tt_shape_workload(task_id: str, n: int = 2048):
+    """TT's ``cpu`` recipe at a task's shape, on random windows (no dataset needed)."""
     overrides, cfg = registry.recipe("tt", "cpu")
-    spec = get_spec("highway-leaderboard-v2")
+    spec = get_spec(task_id)
     mcfg = model_config("tt", spec.id, spec.obs_dim, spec.action_dim, overrides)
     g = np.random.default_rng(0)
     k = mcfg.window
@@ -95,14 +100,20 @@ def main() -> None:
     ap.add_argument("--updates", type=int, default=20, help="timed updates per toy round")
     ap.add_argument("--highway-updates", type=int, default=2,
                     help="timed updates per highway TT round (0: skip it)")
+    ap.add_argument("--hopper-updates", type=int, default=5,
+                    help="timed updates per hopper TT round (0: skip it)")
     ap.add_argument("--json")
     args = ap.parse_args()
     keep_freed_memory()
     torch.set_num_threads(1)
     workloads = {f"{kind} toy": (kind, toy_workload(kind, args.dataset), args.updates)
                  for kind in ("bc", "dt", "tt", "splt")}
+    if args.hopper_updates:
+        workloads["tt hopper-v2 shape"] = ("tt", tt_shape_workload("hopper-v2"),
+                                           args.hopper_updates)
     if args.highway_updates:
-        workloads["tt highway-v2 shape"] = ("tt", highway_tt_workload(), args.highway_updates)
+        workloads["tt highway-v2 shape"] = ("tt", tt_shape_workload("highway-leaderboard-v2"),
+                                            args.highway_updates)
     rows = []
     for name, (kind, work, updates) in workloads.items():
         times: dict[str, list[float]] = {m: [] for m in MASKS}
@@ -115,13 +126,15 @@ def main() -> None:
                "s_per_update": med, "all_s_per_update": times,
                "updates_per_s": {m: 1 / s for m, s in med.items()},
                "ratio": med["bernoulli"] / med["lanes"],
+               "ratios": {m: med["bernoulli"] / med[m] for m in MASKS[1:]},
+               "lanes_over_lane_blocks": med["lanes"] / med["lane-blocks"],
                "recipe_updates": recipe_updates,
                "recipe_hours": {m: recipe_updates * s / 3600 for m, s in med.items()}}
         rows.append(row)
-        print(f"{name:22s} bernoulli {med['bernoulli']:7.3f} s/update   lanes "
-              f"{med['lanes']:7.3f} s/update   {row['ratio']:.2f}x   ({recipe_updates:,} updates:"
-              f" {row['recipe_hours']['bernoulli']:.2f} h -> {row['recipe_hours']['lanes']:.2f} h)",
-              flush=True)
+        hours = " -> ".join(f"{row['recipe_hours'][m]:.2f}" for m in MASKS)
+        print(f"{name:22s} " + "   ".join(f"{m} {med[m]:7.3f}" for m in MASKS)
+              + f" s/update   {row['ratios']['lane-blocks']:.2f}x   ({recipe_updates:,} updates:"
+              f" {hours} h)", flush=True)
     report = {"what": __doc__.split("\n")[0], "rounds": args.rounds, "threads": 1,
               "dataset": str(args.dataset), "rows": rows, "torch": torch.__version__,
               "machine": platform.machine(), "cpu": _cpu_name()}

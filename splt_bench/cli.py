@@ -499,9 +499,9 @@ def train(
     = None,
     threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
     dropout_masks: Annotated[str | None, typer.Option(
-        help="override the recipe's dropout masks: lanes (the cpu recipes, faster) or "
-             "bernoulli (torch's: the paper recipe, and every run whose config has no "
-             "dropout_masks)")] = None,
+        help="override the recipe's dropout masks: lane-blocks (the cpu recipes, fastest), "
+             "lanes (the cpu recipes of 2026-12-20) or bernoulli (torch's: the paper recipe, "
+             "and every run whose config has no dropout_masks)")] = None,
     progress: Annotated[bool, typer.Option(help="show a progress bar")] = True,
     eval_every: Annotated[int | None, typer.Option(
         help="score the model on the task's tuning seeds every N updates (and at the end) "

@@ -1,8 +1,8 @@
 """Dropout masks: torch's per-element Bernoulli draws ("bernoulli": the paper recipe, and every
-run whose config has no such setting) or 16-bit lanes of random 64-bit words ("lanes": the cpu
-recipes). Both are inverted dropout at the configured rate; runs of either are one
-configuration to the leaderboard and to a re-run, and an interrupted run continues with the
-masks it began with."""
+run whose config has no such setting), 16-bit lanes of random 64-bit words ("lanes"), or lanes
+with long windows attending block by block ("lane-blocks": the cpu recipes). All are inverted
+dropout at the configured rate; runs of any are one configuration to the leaderboard and to a
+re-run, and an interrupted run continues with the masks it began with."""
 
 import dataclasses
 import json
@@ -13,9 +13,18 @@ import torch.nn.functional as F
 from test_models import interrupted_at_update, meta_of, tiny
 
 from splt_bench.data import load
-from splt_bench.models import checkpoint
+from splt_bench.models import checkpoint, gpt
 from splt_bench.models.config import TrainConfig
-from splt_bench.models.gpt import _lane_attention, attention, lane_dropout
+from splt_bench.models.gpt import (
+    GPT,
+    GPTConfig,
+    _blocked_attention,
+    _lane_attention,
+    _lane_keep,
+    attention,
+    lane_dropout,
+    use_dropout_masks,
+)
 from splt_bench.models.train import train
 
 
@@ -56,6 +65,82 @@ def test_lane_attention_drops_weights_at_the_rate():
     assert y.std().item() > 0.1
 
 
+def test_lane_masks_are_the_comparison_of_each_lane_with_the_threshold():
+    # the definition every "lanes" run trained with: keep where the int16 lane >= threshold
+    for p in (0.1, 0.5, 1e-4):
+        torch.manual_seed(1)
+        keep = _lane_keep(torch.Size([3, 1001]), p, torch.float32, torch.device("cpu"))
+        torch.manual_seed(1)
+        words = torch.empty(751, dtype=torch.int64).random_(torch.iinfo(torch.int64).min, None)
+        lanes = words.view(torch.int16)[:3003].view(3, 1001)
+        assert torch.equal(keep, (lanes >= -32768 + round(65536 * p)).float())
+        generator = torch.Generator().manual_seed(1)
+        assert torch.equal(_lane_keep(torch.Size([3, 1001]), p, torch.float32,
+                                      torch.device("cpu"), generator), keep)
+
+
+@pytest.fixture
+def small_blocks(monkeypatch):
+    """Blocks of 3 queries and about 20 weights, so small windows split into many."""
+    monkeypatch.setattr(gpt, "_QUERY_BLOCK", 3)
+    monkeypatch.setattr(gpt, "_BLOCK_WEIGHTS", 20)
+
+
+@pytest.mark.parametrize("causal", [True, False])
+def test_blocked_attention_has_the_gradients_of_what_it_computes(causal, small_blocks):
+    g = torch.Generator().manual_seed(0)
+    q, k, v = (torch.randn(2, 1, 7, 3, generator=g, dtype=torch.float64, requires_grad=True)
+               for _ in range(3))
+
+    def attend(q, k, v):
+        torch.manual_seed(5)                 # the same masks at every evaluation
+        return _blocked_attention(q, k, v, causal, 0.3)
+
+    assert torch.autograd.gradcheck(attend, (q, k, v))
+
+
+@pytest.mark.parametrize("causal", [True, False])
+def test_blocked_attention_drops_weights_at_the_rate_with_a_mask_per_block(causal, small_blocks):
+    T = 12
+    q = torch.zeros(40, 1, T, T)             # equal scores: uniform weights over the keys
+    v = torch.eye(T).expand(40, 1, T, T)      # value j is the unit vector j: y[i, j] = weight
+    torch.manual_seed(0)
+    y = _blocked_attention(q, q, v, causal, 0.5)[:, 0]               # (40, T, T)
+    seen = torch.ones(T, T).tril() if causal else torch.ones(T, T)
+    uniform = 1.0 / seen.sum(-1, keepdim=True)
+    kept = y * 0.5 / uniform                                           # 1 kept, 0 dropped
+    assert torch.equal(kept * seen, kept)
+    assert torch.allclose(kept, (kept > 0.5).float() * seen)
+    assert kept.sum().item() / (40 * seen.sum().item()) == pytest.approx(0.5, abs=0.05)
+    # blocks hold rows 0-1 and 2-3 of the first query block: their masks differ
+    assert not torch.equal(kept[0:2, :3], kept[2:4, :3])
+    torch.manual_seed(0)
+    assert torch.equal(_blocked_attention(q, q, v, causal, 0.5)[:, 0], y)   # seeded
+
+
+def test_lane_blocks_train_as_lanes_below_the_block_threshold_and_not_above():
+    def run(masks, T, bf16=False):
+        torch.manual_seed(0)
+        model = GPT(GPTConfig(n_layer=1, n_head=2, n_embd=8, block_size=T)).train()
+        use_dropout_masks(model, masks)
+        x = torch.randn(2, T, 8, requires_grad=True)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+            y = model(x)
+        y.float().square().sum().backward()
+        return y, x.grad, model
+
+    short = gpt.BLOCKED_FROM - 1
+    for a, b in zip(run("lanes", short)[:2], run("lane-blocks", short)[:2], strict=True):
+        assert torch.equal(a, b)
+    long = gpt.BLOCKED_FROM
+    (y, grad, _), (y_lanes, _, _) = run("lane-blocks", long), run("lanes", long)
+    assert not torch.equal(y, y_lanes) and torch.isfinite(grad).all()
+    _, grad, model = run("lane-blocks", long, bf16=True)   # under bf16 autocast
+    assert torch.isfinite(grad).all()
+    assert all(p.grad.dtype == torch.float32 and torch.isfinite(p.grad).all()
+               for p in model.parameters())
+
+
 def test_the_cpu_recipe_trains_with_lane_masks_and_counts_older_runs(small_dataset, tmp_path):
     from splt_bench.models.recipes import fit
 
@@ -63,7 +148,7 @@ def test_the_cpu_recipe_trains_with_lane_masks_and_counts_older_runs(small_datas
     fit("bc", small_dataset, 0, out, updates=2, progress=False)
     config_file = out / "config.json"
     config = json.loads(config_file.read_text())
-    assert config["train"]["dropout_masks"] == "lanes"
+    assert config["train"]["dropout_masks"] == "lane-blocks"
     # a run of the same settings from before the setting existed (torch's masks) is finished
     del config["train"]["dropout_masks"]
     config_file.write_text(json.dumps(config))
@@ -114,6 +199,7 @@ def test_the_leaderboard_puts_runs_of_either_mask_in_one_row():
 
     before = {"updates": 3000, "lr": 1e-3, "seed": 0}
     keys = {group_key(results(t)) for t in (before, {**before, "dropout_masks": "lanes"},
+                                            {**before, "dropout_masks": "lane-blocks"},
                                             {**before, "dropout_masks": "bernoulli", "seed": 1})}
     assert len(keys) == 1
     assert group_key(results({**before, "lr": 2e-3})) not in keys

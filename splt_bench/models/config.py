@@ -16,9 +16,10 @@ SAME_DISTRIBUTION = ("dropout_masks",)
 # what a training setting was before it became one: stored configs and training states written
 # earlier lack the field and trained this way
 LEGACY_TRAIN = {"dropout_masks": "bernoulli"}
-# how dropout draws its masks (splt_bench.models.gpt): torch's per-element Bernoulli draws, or
-# 16-bit lanes of random 64-bit words (lane_dropout)
-DROPOUT_MASKS = ("bernoulli", "lanes")
+# how dropout draws its masks (splt_bench.models.gpt): torch's per-element Bernoulli draws,
+# 16-bit lanes of random 64-bit words (lane_dropout), or those lanes with the attention of long
+# windows computed block by block, each block's mask from its own seeded generator
+DROPOUT_MASKS = ("bernoulli", "lanes", "lane-blocks")
 
 
 def with_defaults(cfg_cls: type, stored: Any) -> Any:
@@ -44,7 +45,7 @@ class TrainConfig:
     schedule: str = "constant"     # "constant" or "cosine" (to min_lr_frac x lr) after warmup
     min_lr_frac: float = 0.1
     bf16: bool = False             # bf16 autocast on the CPU
-    dropout_masks: str = "bernoulli"   # "bernoulli" (torch's) or "lanes" (models.gpt, faster)
+    dropout_masks: str = "bernoulli"   # "bernoulli" (torch's), "lanes" or "lane-blocks" (faster)
     seed: int = 0
     checkpoint_every: int = 500
     threads: int | None = None     # torch intra-op threads (None: torch's default)

@@ -4,15 +4,18 @@ Pre-LN blocks: x + attn(LN(x)), then x + MLP(LN(x)) with a 4x GELU MLP; a final 
 attention is causal or full (the SPLT encoders), and can decode incrementally with a
 :class:`KVCache` holding each layer's keys and values.
 
-Dropout masks come one of two ways (:data:`DROPOUT_MASKS`, chosen per training run by
+Dropout masks come one of three ways (:data:`DROPOUT_MASKS`, chosen per training run by
 ``TrainConfig.dropout_masks`` through :func:`use_dropout_masks`): ``"bernoulli"``, torch's own
 ``F.dropout`` and the attention dropout inside ``scaled_dot_product_attention`` (one Bernoulli
-draw per element: the paper recipe, and every run whose config has no ``dropout_masks``), or
-``"lanes"`` (:func:`lane_dropout`, the ``cpu`` recipes: the same inverted dropout with its keep
-mask cut from 16-bit lanes of random 64-bit words, about 3x faster to draw on CPU, and the
-training attention written out, :func:`_lane_attention`). Both draw from torch's global
-generator, so a seeded run is reproducible either way; the two give different masks, hence
-different weights from the same seed.
+draw per element: the paper recipe, and every run whose config has no ``dropout_masks``);
+``"lanes"`` (:func:`lane_dropout`: the same inverted dropout with its keep mask cut from 16-bit
+lanes of random 64-bit words, about 3x faster to draw on CPU, and the training attention written
+out, :func:`_lane_attention`); or ``"lane-blocks"`` (the ``cpu`` recipes): ``lanes``, but a
+window of at least :data:`BLOCKED_FROM` tokens attends block by block and recomputes its
+weights in the backward pass (:class:`_BlockedAttention`), which keeps a long window's
+(B, H, T, T) weights out of memory. All draw from torch's global generator, so a seeded run is
+reproducible each way; they give different masks (``lanes`` and ``lane-blocks`` the same below
+:data:`BLOCKED_FROM` tokens), hence different weights from the same seed.
 """
 
 from __future__ import annotations
@@ -171,16 +174,21 @@ class PrefixKVCache(KVCache):
 _WORD_MIN = torch.iinfo(torch.int64).min
 
 
-def _lane_keep(shape: torch.Size, p: float, dtype: torch.dtype, device: torch.device
-               ) -> torch.Tensor:
+def _lane_keep(shape: torch.Size, p: float, dtype: torch.dtype, device: torch.device,
+               generator: torch.Generator | None = None) -> torch.Tensor:
     """A 0/1 keep mask of ``shape``, cut from 16-bit lanes of random int64 words drawn from
-    torch's global generator: an element is dropped where its lane (as int16) is below
-    ``-32768 + round(65536 p)``, so the drop rate is ``round(65536 p) / 65536`` (0.1 ->
-    0.100006). One word per 4 elements instead of one Bernoulli draw per element."""
+    torch's global generator (or ``generator``): an element is dropped where its lane (as
+    int16) is below ``-32768 + round(65536 p)``, so the drop rate is ``round(65536 p) / 65536``
+    (0.1 -> 0.100006). One word per 4 elements instead of one Bernoulli draw per element."""
     n = shape.numel()
-    words = torch.empty((n + 3) // 4, dtype=torch.int64, device=device).random_(_WORD_MIN, None)
-    lanes = words.view(torch.int16)[:n].view(shape)
-    return (lanes >= -32768 + round(65536 * p)).to(dtype)
+    words = torch.empty((n + 3) // 4, dtype=torch.int64, device=device).random_(
+        _WORD_MIN, None, generator=generator)
+    # keep = (lane >= threshold), computed as clamp(lane - threshold + 1, 0, 1) in float32
+    # (exact for 16-bit integers): the same mask as the comparison, without its slow bool
+    # tensor and conversion on CPU
+    lanes = words.view(torch.int16)[:n].view(shape).to(torch.float32)
+    keep = lanes.sub_(-32768 + round(65536 * p) - 1).clamp_(0.0, 1.0)
+    return keep if dtype == torch.float32 else keep.to(dtype)
 
 
 def lane_dropout(x: torch.Tensor, p: float) -> torch.Tensor:
@@ -195,7 +203,7 @@ def lane_dropout(x: torch.Tensor, p: float) -> torch.Tensor:
 
 def _dropout(x: torch.Tensor, p: float, masks: str) -> torch.Tensor:
     """Training-mode dropout with the run's masks (:data:`DROPOUT_MASKS`)."""
-    return lane_dropout(x, p) if masks == "lanes" else F.dropout(x, p, True)
+    return F.dropout(x, p, True) if masks == "bernoulli" else lane_dropout(x, p)
 
 
 def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
@@ -219,6 +227,97 @@ def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: b
     weights = scores.softmax(-1) * _lane_keep(scores.shape, dropout, scores.dtype, q.device)
     y = (weights @ v.reshape(B * H, L, -1)) * (1.0 / (1.0 - dropout))
     return y.view(B, H, T, -1)
+
+
+# lane-blocks: windows of at least BLOCKED_FROM tokens attend block by block (below it the
+# whole-window _lane_attention is faster); the block layout fixes which generator draws which
+# mask, so these constants are part of the mask definition: changing them is a new mask kind
+BLOCKED_FROM = 96
+_QUERY_BLOCK = 64           # query rows per block
+_BLOCK_WEIGHTS = 1 << 18    # about this many attention weights per block
+
+
+def _blocks(rows: int, T: int, causal: bool) -> list[tuple[int, int, int, int, int]]:
+    """The blocks of a (rows, T, T) attention, in order: (r0, r1, i0, i1, keys): batch rows
+    r0..r1 and queries i0..i1 over keys 0..keys (causal: up to the block's last query)."""
+    out = []
+    for i0 in range(0, T, _QUERY_BLOCK):
+        i1 = min(T, i0 + _QUERY_BLOCK)
+        keys = i1 if causal else T
+        group = max(1, _BLOCK_WEIGHTS // ((i1 - i0) * keys))
+        out.extend((r0, min(rows, r0 + group), i0, i1, keys) for r0 in range(0, rows, group))
+    return out
+
+
+class _BlockedAttention(torch.autograd.Function):
+    """Attention with dropout on the weights, block by block (:func:`_blocks`), that keeps no
+    weights for the backward pass: it recomputes each block's scores, softmax and mask there
+    (flash-attention style). Block n's keep mask is :func:`_lane_keep` drawn from a generator
+    seeded with ``seed + n``, in the forward and again in the backward pass. q (R, T, D) comes
+    scaled; k, v (R, T, D) -> (R, T, D)."""
+
+    @staticmethod
+    def _weights(q, k, block, causal, p, seed, generator):
+        r0, r1, i0, i1, keys = block
+        kt = k[r0:r1, :keys].transpose(1, 2)                           # (G, D, keys)
+        if causal:     # an added -inf above the diagonal
+            bias = torch.full((i1 - i0, keys), float("-inf"), dtype=q.dtype).triu(i0 + 1)
+            scores = torch.baddbmm(bias, q[r0:r1, i0:i1], kt)        # (G, i1 - i0, keys)
+        else:
+            scores = q[r0:r1, i0:i1] @ kt
+        generator.manual_seed(seed)
+        return scores.softmax(-1), _lane_keep(scores.shape, p, q.dtype, q.device, generator)
+
+    @staticmethod
+    def forward(ctx, q, k, v, causal: bool, p: float, seed: int):
+        out = torch.empty_like(q)
+        generator = torch.Generator(device=q.device)
+        for n, block in enumerate(_blocks(q.shape[0], q.shape[1], causal)):
+            r0, r1, i0, i1, keys = block
+            w, keep = _BlockedAttention._weights(q, k, block, causal, p, seed + n, generator)
+            out[r0:r1, i0:i1] = w.mul_(keep) @ v[r0:r1, :keys]
+        out.mul_(1.0 / (1.0 - p))
+        ctx.save_for_backward(q, k, v, out)
+        ctx.causal, ctx.p, ctx.seed = causal, p, seed
+        return out
+
+    @staticmethod
+    def backward(ctx, d_out):
+        q, k, v, out = ctx.saved_tensors
+        causal, p, seed = ctx.causal, ctx.p, ctx.seed
+        dq, dk, dv = torch.zeros_like(q), torch.zeros_like(k), torch.zeros_like(v)
+        # softmax backward: dS = W (dW - rowsum(dW W)), and rowsum(dW W) = rowsum(dO O)
+        delta = (d_out * out).sum(-1, keepdim=True)                     # (R, T, 1)
+        generator = torch.Generator(device=q.device)
+        for n, block in enumerate(_blocks(q.shape[0], q.shape[1], causal)):
+            r0, r1, i0, i1, keys = block
+            w, keep = _BlockedAttention._weights(q, k, block, causal, p, seed + n, generator)
+            do = d_out[r0:r1, i0:i1]                                    # (G, i1 - i0, D)
+            dv[r0:r1, :keys] += (w * keep).transpose(1, 2) @ do
+            dw = (do @ v[r0:r1, :keys].transpose(1, 2)).mul_(keep).mul_(1.0 / (1.0 - p))
+            ds = dw.sub_(delta[r0:r1, i0:i1]).mul_(w)                  # (G, i1 - i0, keys)
+            dq[r0:r1, i0:i1] = ds @ k[r0:r1, :keys]
+            dk[r0:r1, :keys] += ds.transpose(1, 2) @ q[r0:r1, i0:i1]
+        dv.mul_(1.0 / (1.0 - p))
+        return dq, dk, dv, None, None, None
+
+
+def _blocked_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
+                       dropout: float) -> torch.Tensor:
+    """Training attention of a long window (``lane-blocks``): :class:`_BlockedAttention`, in
+    float32 or wider (bf16 inputs and autocast too); (B, H, T, D) queries, keys and values ->
+    (B, H, T, D). Its blocks' seed comes from torch's global generator, so a seeded run
+    repeats."""
+    if not 0.0 < dropout < 1.0:
+        raise ValueError(f"attention dropout {dropout} should be in (0, 1)")
+    B, H, T, D = q.shape
+    seed = int(torch.randint(0, 1 << 62, (1,)))
+    with torch.autocast(q.device.type, enabled=False):
+        dtype = torch.promote_types(q.dtype, torch.float32)          # bf16 -> float32
+        y = _BlockedAttention.apply((q.to(dtype) * D ** -0.5).reshape(B * H, T, D),
+                                    k.to(dtype).reshape(B * H, T, D),
+                                    v.to(dtype).reshape(B * H, T, D), causal, dropout, seed)
+    return y.view(B, H, T, D)
 
 
 def use_dropout_masks(model: nn.Module, masks: str) -> None:
@@ -267,7 +366,10 @@ class SelfAttention(nn.Module):
             B, T, 3, self.n_head, E // self.n_head).permute(2, 0, 3, 1, 4).unbind(0)
         if cache is not None:                            # q, k, v: (B, H, T, E / H)
             y = cache.attend(layer, q, k, v, causal)
-        elif self.training and self.dropout > 0.0 and masks == "lanes":
+        elif self.training and self.dropout > 0.0 and masks == "lane-blocks" and \
+                T >= BLOCKED_FROM:
+            y = _blocked_attention(q, k, v, causal, self.dropout)
+        elif self.training and self.dropout > 0.0 and masks != "bernoulli":
             y = _lane_attention(q, k, v, causal, self.dropout)
         else:
             y = attention(q, k, v, causal, self.dropout if self.training else 0.0)

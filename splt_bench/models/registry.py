@@ -16,10 +16,13 @@ Recipes:
   autocast where the CPU computes bf16 natively (AVX512-BF16 or AMX; ``native_bf16``), else
   fp32: emulated bf16 trained 7x slower than fp32 on an AVX2 machine (``benchmarks/``). A run
   records the choice in its config; ``--bf16`` / ``--no-bf16`` force it. Dropout masks are
-  ``lanes`` (:func:`splt_bench.models.gpt.lane_dropout`: drawn 4 to a random 64-bit word);
-  runs whose config has no ``dropout_masks`` (every run before 2026-12-20's change) drew torch's
-  per-element Bernoulli masks (``benchmarks/dropout-masks.json`` has the speed; the leaderboard
-  puts both in one row, ``--dropout-masks bernoulli`` retrains the old way).
+  ``lane-blocks`` (:func:`splt_bench.models.gpt.lane_dropout`: drawn 4 to a random 64-bit word;
+  windows of 96 tokens or more attend block by block, recomputing the weights in the backward
+  pass, :class:`splt_bench.models.gpt._BlockedAttention`); shorter windows train exactly as
+  under ``lanes``, the recipe of 2026-12-20 (the toy table's models); runs whose config has no
+  ``dropout_masks`` (every run before 2026-12-20) drew torch's per-element Bernoulli masks
+  (``benchmarks/dropout-masks.json`` has the speed; the leaderboard puts all three in one row,
+  ``--dropout-masks bernoulli`` or ``lanes`` retrains the older way).
 * ``nocrash``: the ``cpu`` recipe with the NoCrash settings where they differ. BC trains for
   9,000 updates: its learning curve on the NoCrash v2 tuning seeds was still rising at the end of
   the 3,000-update ``cpu`` recipe (28 / 48 / 64 % success), and the 9,000-update run reached
@@ -60,7 +63,7 @@ class ModelKind:
 
 _SMALL = dict(n_layer=2, n_head=4, n_embd=64)
 _CPU = TrainConfig(updates=3000, lr=1e-3, warmup=200, schedule="cosine", bf16=True,
-                   dropout_masks="lanes")
+                   dropout_masks="lane-blocks")
 _SEQUENCE = {"paper": ({}, TrainConfig()), "cpu": (_SMALL, _CPU), "nocrash": (_SMALL, _CPU)}
 _NOCRASH_9K = dataclasses.replace(_CPU, updates=9000)   # BC's and SPLT's NoCrash v2 curves
 _SEQUENCE_9K = {**_SEQUENCE, "nocrash": (_SMALL, _NOCRASH_9K)}
