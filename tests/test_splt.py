@@ -80,7 +80,7 @@ def test_bench_planner_reports_latency_ratios_and_training_throughput():
         assert cached > 0 and naive > 0
         assert figures[f"{prefix}ratio"] == pytest.approx(naive / cached, rel=0.05, abs=0.01)
     assert figures["train_samples_per_s_fp32"] > 0 and figures["train_samples_per_s_bf16"] > 0
-    assert figures["train_dropout_masks"] == "lanes"           # the cpu recipe's, as trained
+    assert figures["train_dropout_masks"] == "lane-blocks"     # the cpu recipe's, as trained
 
 
 def test_learning_rate_schedule_is_applied():
