@@ -261,7 +261,8 @@ class _BlockedAttention(torch.autograd.Function):
         r0, r1, i0, i1, keys = block
         kt = k[r0:r1, :keys].transpose(1, 2)                           # (G, D, keys)
         if causal:     # an added -inf above the diagonal
-            bias = torch.full((i1 - i0, keys), float("-inf"), dtype=q.dtype).triu(i0 + 1)
+            bias = torch.full((i1 - i0, keys), float("-inf"), dtype=q.dtype,
+                              device=q.device).triu(i0 + 1)
             scores = torch.baddbmm(bias, q[r0:r1, i0:i1], kt)        # (G, i1 - i0, keys)
         else:
             scores = q[r0:r1, i0:i1] @ kt
