@@ -42,7 +42,9 @@ from splt_bench.tasks.registry import get_spec
 MASKS = ("bernoulli", "lanes", "lane-blocks")
 
 
-def toy_workload(kind: str, dataset_path: Path):
+def dataset_workload(kind: str, dataset_path: Path):
+    """A kind's ``cpu`` recipe on a dataset: (model config, windows, statistics or None for TT,
+    train config)."""
     dataset = load(dataset_path)
     spec = get_spec(dataset.task_id)
     overrides, cfg = registry.recipe(kind, "cpu")
@@ -106,7 +108,7 @@ def main() -> None:
     args = ap.parse_args()
     keep_freed_memory()
     torch.set_num_threads(1)
-    workloads = {f"{kind} toy": (kind, toy_workload(kind, args.dataset), args.updates)
+    workloads = {f"{kind} toy": (kind, dataset_workload(kind, args.dataset), args.updates)
                  for kind in ("bc", "dt", "tt", "splt")}
     if args.hopper_updates:
         workloads["tt hopper-v2 shape"] = ("tt", tt_shape_workload("hopper-v2"),

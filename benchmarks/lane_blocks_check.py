@@ -21,14 +21,13 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from dropout_masks import dataset_workload  # this folder's script (run from it, as above)
 
 from splt_bench.core.io import atomic_write_json
 from splt_bench.core.memory import keep_freed_memory
 from splt_bench.data import load
-from splt_bench.models import checkpoint, registry
-from splt_bench.models.recipes import covering_window, model_config
+from splt_bench.models import checkpoint
 from splt_bench.models.train import train
-from splt_bench.tasks.registry import get_spec
 
 
 def main() -> None:
@@ -41,11 +40,7 @@ def main() -> None:
     keep_freed_memory()
     torch.set_num_threads(1)
     dataset = load(args.dataset)
-    spec = get_spec(dataset.task_id)
-    overrides, cfg = registry.recipe("tt", "cpu")
-    mcfg = covering_window(model_config("tt", spec.id, spec.obs_dim, spec.action_dim, overrides),
-                           False)
-    windows = dataset.windows(mcfg.window, mcfg.gamma)
+    mcfg, windows, _, cfg = dataset_workload("tt", args.dataset)
     torch.manual_seed(0)
     model = checkpoint.build("tt", dataclasses.asdict(mcfg), "tt")
     model.fit_discretiser(windows)
@@ -73,7 +68,7 @@ def main() -> None:
     tokens = mcfg.transition_dim * mcfg.window
     report = {"what": __doc__.split("\n")[0], "dataset": str(args.dataset),
               "dataset_manifest_sha256": dataset.sha256,
-              "task": spec.id, "tokens_per_window": tokens, "masks": args.masks,
+              "task": dataset.task_id, "tokens_per_window": tokens, "masks": args.masks,
               "updates": args.updates, "seed": 0, "threads": 1, "wall_s": round(wall, 1),
               "s_per_update": round(wall / args.updates, 3),
               "train_loss": [round(x, 5) for x in losses],

@@ -187,8 +187,7 @@ def _lane_keep(shape: torch.Size, p: float, dtype: torch.dtype, device: torch.de
     # (exact for 16-bit integers): the same mask as the comparison, without its slow bool
     # tensor and conversion on CPU
     lanes = words.view(torch.int16)[:n].view(shape).to(torch.float32)
-    keep = lanes.sub_(-32768 + round(65536 * p) - 1).clamp_(0.0, 1.0)
-    return keep if dtype == torch.float32 else keep.to(dtype)
+    return lanes.sub_(-32768 + round(65536 * p) - 1).clamp_(0.0, 1.0).to(dtype)
 
 
 def lane_dropout(x: torch.Tensor, p: float) -> torch.Tensor:
@@ -206,6 +205,12 @@ def _dropout(x: torch.Tensor, p: float, masks: str) -> torch.Tensor:
     return F.dropout(x, p, True) if masks == "bernoulli" else lane_dropout(x, p)
 
 
+def _causal_bias(T: int, L: int, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
+    """(T, L): 0 where query i (at position L - T + i) may see key j, -inf above that diagonal;
+    added inside the batched product, its backward passes the gradient through."""
+    return torch.full((T, L), float("-inf"), dtype=dtype, device=device).triu(L - T + 1)
+
+
 def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: bool,
                     dropout: float) -> torch.Tensor:
     """Training attention with a :func:`_lane_keep` mask on the weights, written out: scaled
@@ -219,11 +224,8 @@ def _lane_attention(q: torch.Tensor, k: torch.Tensor, v: torch.Tensor, causal: b
     L = k.shape[2]
     q = (q * D ** -0.5).reshape(B * H, T, D)
     k_t = k.reshape(B * H, L, D).transpose(1, 2)                       # (B H, D, L)
-    if causal:   # an added -inf above the diagonal: its backward passes the gradient through
-        bias = torch.full((T, L), float("-inf"), dtype=q.dtype, device=q.device).triu(L - T + 1)
-        scores = torch.baddbmm(bias, q, k_t)                           # (B H, T, L)
-    else:
-        scores = q @ k_t
+    scores = (torch.baddbmm(_causal_bias(T, L, q.dtype, q.device), q, k_t) if causal
+              else q @ k_t)                                              # (B H, T, L)
     weights = scores.softmax(-1) * _lane_keep(scores.shape, dropout, scores.dtype, q.device)
     y = (weights @ v.reshape(B * H, L, -1)) * (1.0 / (1.0 - dropout))
     return y.view(B, H, T, -1)
@@ -260,9 +262,8 @@ class _BlockedAttention(torch.autograd.Function):
     def _weights(q, k, block, causal, p, seed, generator):
         r0, r1, i0, i1, keys = block
         kt = k[r0:r1, :keys].transpose(1, 2)                           # (G, D, keys)
-        if causal:     # an added -inf above the diagonal
-            bias = torch.full((i1 - i0, keys), float("-inf"), dtype=q.dtype,
-                              device=q.device).triu(i0 + 1)
+        if causal:     # the block's queries are the last i1 - i0 of its keys' positions
+            bias = _causal_bias(i1 - i0, keys, q.dtype, q.device)
             scores = torch.baddbmm(bias, q[r0:r1, i0:i1], kt)        # (G, i1 - i0, keys)
         else:
             scores = q[r0:r1, i0:i1] @ kt
@@ -367,11 +368,10 @@ class SelfAttention(nn.Module):
             B, T, 3, self.n_head, E // self.n_head).permute(2, 0, 3, 1, 4).unbind(0)
         if cache is not None:                            # q, k, v: (B, H, T, E / H)
             y = cache.attend(layer, q, k, v, causal)
-        elif self.training and self.dropout > 0.0 and masks == "lane-blocks" and \
-                T >= BLOCKED_FROM:
-            y = _blocked_attention(q, k, v, causal, self.dropout)
         elif self.training and self.dropout > 0.0 and masks != "bernoulli":
-            y = _lane_attention(q, k, v, causal, self.dropout)
+            blocked = masks == "lane-blocks" and T >= BLOCKED_FROM
+            y = (_blocked_attention if blocked else _lane_attention)(q, k, v, causal,
+                                                                     self.dropout)
         else:
             y = attention(q, k, v, causal, self.dropout if self.training else 0.0)
         y = F.linear(y.transpose(1, 2).reshape(B, T, E), self.proj.weight, self.proj.bias)
