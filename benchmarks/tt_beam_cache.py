@@ -1,15 +1,19 @@
-"""TT's beam search with its KV cache growing by concatenation (shipped) and written in place
-into preallocated buffers (a variant, not shipped), interleaved in one process; the plans must
-be identical.
+"""TT's beam search with its KV cache's per-row tokens in buffers written in place (shipped
+since 2026-12-21) and grown by concatenation at every token (shipped before; the variant),
+interleaved in one process; the plans must be identical.
 
-    python benchmarks/tt_beam_cache.py --json benchmarks/tt-beam-cache.json
+    python benchmarks/tt_beam_cache.py --json benchmarks/tt-beam-cache-buffers.json
 
 One decision of ``beam_plan`` (TT's default beam: width 128, 2 expansions, horizon 5; and TT(a))
 on an untrained ``cpu``-recipe TT (2 layers x 4 heads x 64, one torch thread) with a full 5-step
-context, at three tasks' shapes: the toy (4 observation dims, 1 action dim, 10 episodes at
-once), hopper (11, 3, 4 episodes) and highway (39, 2, 2 episodes). The cost of a decision does
-not depend on the weights; its discretiser is spread over [-1, 1] so that decoded values vary.
-Each round times one decision of each variant in turn; figures are the best round's.
+context, at three tasks' shapes: the toy (4 observation dims, 1 action dim, 100 episodes at
+once, as a 100-episode score plans them), hopper (11, 3, 10 episodes) and highway (39, 2, 4
+episodes). The cost of a decision does not depend on the weights; its discretiser is spread over
+[-1, 1] so that decoded values vary. The command line's malloc settings apply
+(:func:`splt_bench.core.memory.keep_freed_memory`, as in every scoring process). Each round
+times one decision of each variant in turn, after one untimed decision each; figures are the
+best round's. (``benchmarks/tt-beam-cache.json`` is the earlier comparison of concatenation,
+then shipped, with a preallocated full-size buffer, not shipped.)
 """
 
 from __future__ import annotations
@@ -22,36 +26,33 @@ import torch
 
 from splt_bench.agents import tt_beam
 from splt_bench.agents.tt_beam import AGGRESSIVE, BeamConfig, beam_plan
+from splt_bench.core.memory import keep_freed_memory
 from splt_bench.models import gpt
 from splt_bench.models.registry import recipe
 from splt_bench.models.tt import TT, TTConfig
 
-SHAPES = {"toy": (4, 1, 10), "hopper": (11, 3, 4), "highway": (39, 2, 2)}
+SHAPES = {"toy": (4, 1, 100), "hopper": (11, 3, 10), "highway": (39, 2, 4)}
 
 
-class InPlaceCache(gpt.PrefixKVCache):
-    """The variant: each row's own keys are written in place into a buffer with room up to the
-    block size (no copy of the row's keys at every token), and attention reads views of it."""
-
-    def __init__(self, n_layer, block_size):
-        super().__init__(n_layer, block_size)
-        self.own = [0] * n_layer
-
-    @property
-    def length(self):
-        return (0 if self.pk[0] is None else self.pk[0].shape[2]) + self.own[0]
+class ConcatCache(gpt.PrefixKVCache):
+    """The variant (the cache before 2026-12-21): each row's own keys grow by concatenation,
+    one token at a time, and a selection indexes them."""
 
     def _append_own(self, layer, k, v):
-        B, H, T, D = k.shape
-        start, room = self.own[layer], self.block_size - self.pk[layer].shape[2]
-        if start + T > room:
+        if self.own[layer] + k.shape[2] + self.pk[layer].shape[2] > self.block_size:
             raise ValueError(f"KV cache holds {self.block_size} tokens")
-        if self.k[layer] is None:
-            self.k[layer], self.v[layer] = k.new_empty(B, H, room, D), v.new_empty(B, H, room, D)
-        self.k[layer][:, :, start:start + T] = k
-        self.v[layer][:, :, start:start + T] = v
-        self.own[layer] = start + T
-        return self.k[layer][:, :, :start + T], self.v[layer][:, :, :start + T]
+        if self.own_k[layer] is not None:
+            k = torch.cat([self.own_k[layer], k], dim=2)
+            v = torch.cat([self.own_v[layer], v], dim=2)
+        self.own_k[layer], self.own_v[layer], self.own[layer] = k, v, k.shape[2]
+        return k, v
+
+    def select(self, rows):
+        own_k, own_v = self.own_k, self.own_v
+        self.own_k = self.own_v = [None] * len(own_k)
+        super().select(rows)                                 # the group bookkeeping
+        self.own_k = [None if k is None else k[rows] for k in own_k]
+        self.own_v = [None if v is None else v[rows] for v in own_v]
 
 
 def untrained_tt(obs_dim: int, act_dim: int, episodes: int) -> tuple[TT, torch.Tensor]:
@@ -80,30 +81,33 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--json")
+    parser.add_argument("--load", default="", help="what else ran on the machine (recorded)")
     args = parser.parse_args()
+    kept = keep_freed_memory()          # as in every scoring process
     torch.set_num_threads(1)
     figures = {"torch_threads": 1, "cpu_capability": torch.backends.cpu.get_cpu_capability(),
+               "malloc_kept": kept, "load": args.load,
                "rounds": args.rounds, "beam_width": 128, "n_expand": 2, "horizon": 5}
     for name, (obs_dim, act_dim, episodes) in SHAPES.items():
         model, context = untrained_tt(obs_dim, act_dim, episodes)
         for label, cfg in (("tt", BeamConfig()), ("tt_a", BeamConfig(**AGGRESSIVE))):
             plans = {c: decide(model, context, cfg, c)
-                     for c in (gpt.PrefixKVCache, InPlaceCache)}
+                     for c in (gpt.PrefixKVCache, ConcatCache)}
             same = all(torch.equal(a, b) for a, b in zip(*plans.values(), strict=True))
-            times = {gpt.PrefixKVCache: [], InPlaceCache: []}
+            times = {gpt.PrefixKVCache: [], ConcatCache: []}
             for _ in range(args.rounds):
                 for cache, ts in times.items():
                     started = time.perf_counter()
                     decide(model, context, cfg, cache)
                     ts.append(time.perf_counter() - started)
-            before, after = min(times[gpt.PrefixKVCache]), min(times[InPlaceCache])
+            shipped, concat = min(times[gpt.PrefixKVCache]), min(times[ConcatCache])
             key = f"{name}_{label}"
-            figures.update({f"{key}_episodes": episodes, f"{key}_shipped_s": round(before, 3),
-                            f"{key}_in_place_s": round(after, 3),
-                            f"{key}_speedup": round(before / after, 2),
+            figures.update({f"{key}_episodes": episodes, f"{key}_shipped_s": round(shipped, 3),
+                            f"{key}_concat_s": round(concat, 3),
+                            f"{key}_speedup": round(concat / shipped, 2),
                             f"{key}_identical_plans": same})
-            print(f"{key}: shipped {before:.3f}, in place {after:.3f} s per decision of "
-                  f"{episodes} episodes ({before / after:.2f}x), identical plans: {same}")
+            print(f"{key}: shipped {shipped:.3f}, concatenation {concat:.3f} s per decision of "
+                  f"{episodes} episodes ({concat / shipped:.2f}x), identical plans: {same}")
     if args.json:
         with open(args.json, "w") as f:
             f.write(json.dumps(figures, indent=2, sort_keys=True) + "\n")

@@ -498,6 +498,9 @@ def train(
     bf16: Annotated[bool | None, typer.Option(help="override the recipe's bf16 autocast")]
     = None,
     threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
+    checkpoint_every: Annotated[int | None, typer.Option(
+        help="save the training state every N updates, for a resume (default 500; the result "
+             "does not depend on it)")] = None,
     dropout_masks: Annotated[str | None, typer.Option(
         help="override the recipe's dropout masks: lane-blocks (the cpu recipes, fastest), "
              "lanes (the cpu recipes of 2026-12-20) or bernoulli (torch's: the paper recipe, "
@@ -521,6 +524,7 @@ def train(
 
     _positive("--updates", updates)
     _positive("--threads", threads)
+    _positive("--checkpoint-every", checkpoint_every)
     _positive("--eval-every", eval_every)
     _positive("--eval-episodes", eval_episodes)
     curve = None
@@ -532,7 +536,7 @@ def train(
         curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
     fields = parse_params(model_options.split(":"), model_options) if model_options else {}
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
-               curve, eval_every or 0, fields, dropout_masks)
+               curve, eval_every or 0, fields, dropout_masks, checkpoint_every)
     logs = meta["final_logs"]
     if meta.get("untrained_plan_steps"):
         out.print(f"[yellow]note: the planner's last {meta['untrained_plan_steps']} steps lie "

@@ -41,6 +41,8 @@ def test_errors_are_one_line_with_exit_code_2(tmp_path):
         (("score", "--agent", "teleport"), "unknown agent 'teleport'"),
         (("verify", tmp_path), "no manifest.json"),
         (("leaderboard", tmp_path / "missing"), "no such results file"),
+        (("train", "bc", "--dataset", tmp_path, "--out", tmp_path / "run", "--checkpoint-every",
+          "0"), "--checkpoint-every = 0 should be at least 1"),
     ]
     for args, message in cases:
         result = invoke(*args)

@@ -1,6 +1,8 @@
+import pytest
 import torch
 
 from splt_bench.agents.tt_beam import BeamConfig, beam_plan, filter_logits
+from splt_bench.models.gpt import OWN_CHUNK, PrefixKVCache, attention
 from splt_bench.models.tt import TT, TTConfig
 
 CFG = TTConfig(n_layer=1, n_head=2, n_embd=16, n_bins=10)
@@ -75,3 +77,38 @@ def test_shared_prefix_cache_gives_the_plain_cache_results(rng):
                       shared_prefix=False)
     assert torch.equal(shared[0], plain[0])
     assert torch.allclose(shared[1], plain[1], atol=1e-5)
+
+
+def test_prefix_cache_attends_as_full_attention_through_growth_and_selections():
+    """Decoding one token at a time through the shared-prefix cache: every output equals causal
+    attention over all of the row's keys, while its buffers grow past several capacities and
+    rows are expanded and re-selected (group-major) between tokens."""
+    g = torch.Generator().manual_seed(0)
+    n, H, D, prefix, steps = 2, 2, 4, 5, 4 * OWN_CHUNK
+
+    def randn(*shape):
+        return torch.randn(*shape, generator=g)
+
+    cache = PrefixKVCache(n_layer=1, block_size=prefix + steps)
+    pk, pv = randn(n, H, prefix, D), randn(n, H, prefix, D)
+    cache.attend(0, randn(n, H, prefix, D), pk, pv, causal=True)
+    keys, values, w = pk, pv, 1                        # each row's full keys, materialised
+    for step in range(steps):
+        if step % 5 == 1:                              # expand (first time) or re-select
+            grow = 2 if w == 1 else 1
+            rows = torch.cat([grp * w + torch.randint(0, w, (w * grow,), generator=g)
+                              for grp in range(n)])
+            w *= grow
+            cache.select(rows)
+            keys, values = keys[rows], values[rows]
+        elif keys.shape[0] != n * w:                   # before the first selection
+            rows = torch.arange(n).repeat_interleave(w)
+            cache.select(rows)
+            keys, values = keys[rows], values[rows]
+        q, k, v = randn(n * w, H, 1, D), randn(n * w, H, 1, D), randn(n * w, H, 1, D)
+        out = cache.attend(0, q, k, v, causal=True)
+        keys, values = torch.cat([keys, k], dim=2), torch.cat([values, v], dim=2)
+        assert torch.allclose(out, attention(q, keys, values, causal=True), atol=1e-6)
+        assert cache.length == prefix + step + 1
+    with pytest.raises(ValueError, match="holds"):     # past the block size
+        cache.attend(0, q, k, v, causal=True)

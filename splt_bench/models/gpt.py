@@ -99,6 +99,9 @@ class KVCache:
         return attention(q, k, v, causal)
 
 
+OWN_CHUNK = 8     # the least a full PrefixKVCache buffer grows by, in tokens
+
+
 class PrefixKVCache(KVCache):
     """A cache whose first append is a prefix shared by groups of rows (a beam search).
 
@@ -107,18 +110,26 @@ class PrefixKVCache(KVCache):
     selection must keep rows group-major with equal group sizes. Single-token queries attend to
     the shared prefix by a batched matmul per group, which avoids copying the prefix for every
     row on each append and selection. ``append`` returns the full keys per row (materialised).
+
+    Each row's own keys and values live in buffers ``own_k[layer]`` (B, H, capacity, D): a new
+    token is written in place, attention reads the filled part as a view, a selection copies the
+    filled part once, and a full buffer grows by half its capacity (at least :data:`OWN_CHUNK`
+    tokens). Growing (B, H, L, D) tensors by concatenation instead copied every earlier token at
+    every token: the same plans, 1.1-1.3x slower (``benchmarks/tt_beam_cache.py``).
     """
 
     def __init__(self, n_layer: int, block_size: int) -> None:
         super().__init__(n_layer, block_size)
         self.pk: list[torch.Tensor | None] = [None] * n_layer
         self.pv: list[torch.Tensor | None] = [None] * n_layer
+        self.own_k: list[torch.Tensor | None] = [None] * n_layer
+        self.own_v: list[torch.Tensor | None] = [None] * n_layer
+        self.own = [0] * n_layer                         # own tokens filled, per layer
         self.group = torch.zeros(0, dtype=torch.long)   # group of each row, set by the prefix
 
     @property
     def length(self) -> int:
-        prefix = 0 if self.pk[0] is None else self.pk[0].shape[2]
-        return prefix + super().length
+        return (0 if self.pk[0] is None else self.pk[0].shape[2]) + self.own[0]
 
     def _store_prefix(self, layer: int, k: torch.Tensor, v: torch.Tensor) -> None:
         self.pk[layer], self.pv[layer] = k, v
@@ -126,10 +137,24 @@ class PrefixKVCache(KVCache):
 
     def _append_own(self, layer: int, k: torch.Tensor, v: torch.Tensor
                     ) -> tuple[torch.Tensor, torch.Tensor]:
-        own_k, own_v = KVCache.append(self, layer, k, v)
-        if own_k.shape[2] + self.pk[layer].shape[2] > self.block_size:
+        B, H, T, D = k.shape
+        start = self.own[layer]
+        end = start + T
+        if end + self.pk[layer].shape[2] > self.block_size:
             raise ValueError(f"KV cache holds {self.block_size} tokens")
-        return own_k, own_v
+        buf_k, buf_v = self.own_k[layer], self.own_v[layer]
+        if buf_k is None or end > buf_k.shape[2]:              # grow by half, copy once
+            capacity = 0 if buf_k is None else buf_k.shape[2]
+            capacity = max(end, capacity + max(OWN_CHUNK, capacity // 2))
+            grown_k, grown_v = k.new_empty(B, H, capacity, D), v.new_empty(B, H, capacity, D)
+            if start:
+                grown_k[:, :, :start] = buf_k[:, :, :start]
+                grown_v[:, :, :start] = buf_v[:, :, :start]
+            buf_k, buf_v = self.own_k[layer], self.own_v[layer] = grown_k, grown_v
+        buf_k[:, :, start:end] = k
+        buf_v[:, :, start:end] = v
+        self.own[layer] = end
+        return buf_k[:, :, :end], buf_v[:, :, :end]
 
     def append(self, layer: int, k: torch.Tensor, v: torch.Tensor
                ) -> tuple[torch.Tensor, torch.Tensor]:
@@ -147,7 +172,17 @@ class PrefixKVCache(KVCache):
                 group, torch.arange(n).repeat_interleave(len(group) // n)):
             raise ValueError("PrefixKVCache rows must stay group-major with equal group sizes")
         self.group = group
-        super().select(rows)
+        self.own_k = [self._rows(k, rows, n) for k, n in zip(self.own_k, self.own, strict=True)]
+        self.own_v = [self._rows(v, rows, n) for v, n in zip(self.own_v, self.own, strict=True)]
+
+    @staticmethod
+    def _rows(buf: torch.Tensor | None, rows: torch.Tensor, filled: int) -> torch.Tensor | None:
+        """A buffer of the same capacity holding the selected rows' filled part."""
+        if buf is None:
+            return None
+        out = buf.new_empty(len(rows), *buf.shape[1:])
+        torch.index_select(buf[:, :, :filled], 0, rows, out=out[:, :, :filled])
+        return out
 
     def attend(self, layer: int, q: torch.Tensor, k: torch.Tensor, v: torch.Tensor,
                causal: bool) -> torch.Tensor:

@@ -91,8 +91,8 @@ def task_recipe(spec, kind: str, recipe: str, overrides: dict[str, Any], base: T
 def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu",
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
         progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0,
-        model_fields: dict[str, Any] | None = None, dropout_masks: str | None = None
-        ) -> dict[str, Any]:
+        model_fields: dict[str, Any] | None = None, dropout_masks: str | None = None,
+        checkpoint_every: int | None = None) -> dict[str, Any]:
     """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
     its metadata with ``already_trained`` (before the windows are built). ``model_fields``
     override the model config (the task's ``[models.<kind>]`` values and the recipe's)."""
@@ -113,6 +113,8 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
         changes["bf16"] = False     # a recipe's bf16 holds where the CPU computes it natively
     if threads is not None:
         changes["threads"] = threads
+    if checkpoint_every is not None:     # runtime only: the run's result does not depend on it
+        changes["checkpoint_every"] = checkpoint_every
     if dropout_masks is not None:
         if dropout_masks not in DROPOUT_MASKS:
             raise SpltBenchError(f"--dropout-masks {dropout_masks!r} should be one of "
