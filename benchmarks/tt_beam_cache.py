@@ -19,13 +19,14 @@ then shipped, with a preallocated full-size buffer, not shipped.)
 from __future__ import annotations
 
 import argparse
-import json
 import time
+from pathlib import Path
 
 import torch
 
 from splt_bench.agents import tt_beam
 from splt_bench.agents.tt_beam import AGGRESSIVE, BeamConfig, beam_plan
+from splt_bench.core.io import atomic_write_json
 from splt_bench.core.memory import keep_freed_memory
 from splt_bench.models import gpt
 from splt_bench.models.registry import recipe
@@ -41,18 +42,13 @@ class ConcatCache(gpt.PrefixKVCache):
     def _append_own(self, layer, k, v):
         if self.own[layer] + k.shape[2] + self.pk[layer].shape[2] > self.block_size:
             raise ValueError(f"KV cache holds {self.block_size} tokens")
-        if self.own_k[layer] is not None:
-            k = torch.cat([self.own_k[layer], k], dim=2)
-            v = torch.cat([self.own_v[layer], v], dim=2)
-        self.own_k[layer], self.own_v[layer], self.own[layer] = k, v, k.shape[2]
-        return k, v
+        own_k, own_v = gpt.KVCache.append(self, layer, k, v)
+        self.own[layer] = own_k.shape[2]
+        return own_k, own_v
 
     def select(self, rows):
-        own_k, own_v = self.own_k, self.own_v
-        self.own_k = self.own_v = [None] * len(own_k)
-        super().select(rows)                                 # the group bookkeeping
-        self.own_k = [None if k is None else k[rows] for k in own_k]
-        self.own_v = [None if v is None else v[rows] for v in own_v]
+        self._regroup(rows)
+        gpt.KVCache.select(self, rows)
 
 
 def untrained_tt(obs_dim: int, act_dim: int, episodes: int) -> tuple[TT, torch.Tensor]:
@@ -109,8 +105,7 @@ def main() -> None:
             print(f"{key}: shipped {shipped:.3f}, concatenation {concat:.3f} s per decision of "
                   f"{episodes} episodes ({concat / shipped:.2f}x), identical plans: {same}")
     if args.json:
-        with open(args.json, "w") as f:
-            f.write(json.dumps(figures, indent=2, sort_keys=True) + "\n")
+        atomic_write_json(Path(args.json), figures)
 
 
 if __name__ == "__main__":

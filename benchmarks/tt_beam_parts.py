@@ -17,15 +17,16 @@ from __future__ import annotations
 
 import argparse
 import collections
-import json
 import resource
 import time
+from pathlib import Path
 
 import torch
 from tt_beam_cache import untrained_tt
 
 from splt_bench.agents import tt_beam
 from splt_bench.agents.tt_beam import BeamConfig, beam_plan
+from splt_bench.core.io import atomic_write_json
 from splt_bench.core.memory import keep_freed_memory
 from splt_bench.models import gpt
 
@@ -85,8 +86,7 @@ def main() -> None:
         print(f"{name}: {total:.2f} s per decision of {episodes} episodes; {parts}; page faults "
               f"{plain_faults}, under the profiler {figures[name]['page_faults_profiled']}")
     if args.json:
-        with open(args.json, "w") as f:
-            f.write(json.dumps(figures, indent=2, sort_keys=True) + "\n")
+        atomic_write_json(Path(args.json), figures)
 
 
 if __name__ == "__main__":

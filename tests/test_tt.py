@@ -101,10 +101,6 @@ def test_prefix_cache_attends_as_full_attention_through_growth_and_selections():
             w *= grow
             cache.select(rows)
             keys, values = keys[rows], values[rows]
-        elif keys.shape[0] != n * w:                   # before the first selection
-            rows = torch.arange(n).repeat_interleave(w)
-            cache.select(rows)
-            keys, values = keys[rows], values[rows]
         q, k, v = randn(n * w, H, 1, D), randn(n * w, H, 1, D), randn(n * w, H, 1, D)
         out = cache.attend(0, q, k, v, causal=True)
         keys, values = torch.cat([keys, k], dim=2), torch.cat([values, v], dim=2)

@@ -111,19 +111,18 @@ class PrefixKVCache(KVCache):
     the shared prefix by a batched matmul per group, which avoids copying the prefix for every
     row on each append and selection. ``append`` returns the full keys per row (materialised).
 
-    Each row's own keys and values live in buffers ``own_k[layer]`` (B, H, capacity, D): a new
-    token is written in place, attention reads the filled part as a view, a selection copies the
-    filled part once, and a full buffer grows by half its capacity (at least :data:`OWN_CHUNK`
-    tokens). Growing (B, H, L, D) tensors by concatenation instead copied every earlier token at
-    every token: the same plans, 1.1-1.3x slower (``benchmarks/tt_beam_cache.py``).
+    Each row's own keys and values live in the plain cache's lists ``k``, ``v``, as buffers
+    (B, H, capacity, D) that are never concatenated: a new token is written in place, attention
+    reads the filled part as a view, a selection copies the filled part once, and a full buffer
+    grows by half its capacity (at least :data:`OWN_CHUNK` tokens). Growing (B, H, L, D)
+    tensors by concatenation instead copied every earlier token at every token: the same
+    plans, 1.1-1.3x slower (``benchmarks/tt_beam_cache.py``).
     """
 
     def __init__(self, n_layer: int, block_size: int) -> None:
         super().__init__(n_layer, block_size)
         self.pk: list[torch.Tensor | None] = [None] * n_layer
         self.pv: list[torch.Tensor | None] = [None] * n_layer
-        self.own_k: list[torch.Tensor | None] = [None] * n_layer
-        self.own_v: list[torch.Tensor | None] = [None] * n_layer
         self.own = [0] * n_layer                         # own tokens filled, per layer
         self.group = torch.zeros(0, dtype=torch.long)   # group of each row, set by the prefix
 
@@ -142,7 +141,7 @@ class PrefixKVCache(KVCache):
         end = start + T
         if end + self.pk[layer].shape[2] > self.block_size:
             raise ValueError(f"KV cache holds {self.block_size} tokens")
-        buf_k, buf_v = self.own_k[layer], self.own_v[layer]
+        buf_k, buf_v = self.k[layer], self.v[layer]
         if buf_k is None or end > buf_k.shape[2]:              # grow by half, copy once
             capacity = 0 if buf_k is None else buf_k.shape[2]
             capacity = max(end, capacity + max(OWN_CHUNK, capacity // 2))
@@ -150,7 +149,7 @@ class PrefixKVCache(KVCache):
             if start:
                 grown_k[:, :, :start] = buf_k[:, :, :start]
                 grown_v[:, :, :start] = buf_v[:, :, :start]
-            buf_k, buf_v = self.own_k[layer], self.own_v[layer] = grown_k, grown_v
+            buf_k, buf_v = self.k[layer], self.v[layer] = grown_k, grown_v
         buf_k[:, :, start:end] = k
         buf_v[:, :, start:end] = v
         self.own[layer] = end
@@ -166,14 +165,18 @@ class PrefixKVCache(KVCache):
                 torch.cat([self.pv[layer][self.group], own_v], dim=2))
 
     def select(self, rows: torch.Tensor) -> None:
+        self._regroup(rows)
+        self.k = [self._rows(k, rows, n) for k, n in zip(self.k, self.own, strict=True)]
+        self.v = [self._rows(v, rows, n) for v, n in zip(self.v, self.own, strict=True)]
+
+    def _regroup(self, rows: torch.Tensor) -> None:
+        """The selected rows' groups; they must stay group-major with equal group sizes."""
         group = self.group[rows]
         n = self.pk[0].shape[0]
         if len(group) % n or not torch.equal(
                 group, torch.arange(n).repeat_interleave(len(group) // n)):
             raise ValueError("PrefixKVCache rows must stay group-major with equal group sizes")
         self.group = group
-        self.own_k = [self._rows(k, rows, n) for k, n in zip(self.own_k, self.own, strict=True)]
-        self.own_v = [self._rows(v, rows, n) for v, n in zip(self.own_v, self.own, strict=True)]
 
     @staticmethod
     def _rows(buf: torch.Tensor | None, rows: torch.Tensor, filled: int) -> torch.Tensor | None:
