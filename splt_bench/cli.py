@@ -49,8 +49,8 @@ KEEPS = {
     "generate": "finished shards are kept; re-run the same command to resume",
     "train_oracle": "the last 10,000-step state is kept; re-run the same command to resume",
     "train": "the last checkpoint is kept; re-run the same command to resume",
-    "score": "the finished episodes are in the --out file with complete: false (no --out: "
-             "nothing was written)",
+    "score": "the finished episodes are in the --out file with complete: false; re-run the same "
+             "command to resume from its finished chunks (no --out: nothing was written)",
 }
 
 
@@ -256,8 +256,10 @@ def score(
     = None,
     eval_seeds: Annotated[str | None, typer.Option(help="slice A:B of the evaluation seeds")]
     = None,
-    out_file: Annotated[Path | None, typer.Option("--out", help="results JSON")] = None,
-    batch_size: Annotated[int, typer.Option(help="episodes run at once")] = 256,
+    out_file: Annotated[Path | None, typer.Option(
+        "--out", help="results JSON; an unfinished one of the same command is resumed")] = None,
+    batch_size: Annotated[int, typer.Option(help="episodes run at once (a chunk: what a "
+                                                 "resumed run skips or runs again)")] = 256,
     step_timeout: Annotated[float, typer.Option(help="seconds per agent step (a batched "
                                                      "agent: per live episode)")] = 30.0,
     isolate: Annotated[bool, typer.Option(help="run checkpoint and module:factory agents in a "
@@ -286,7 +288,7 @@ def score(
                                               "processes, or Ray tasks in flight")] = 1,
     executor: ExecutorOption = "local",
 ) -> None:
-    """Score an agent on a task's evaluation seeds."""
+    """Score an agent on a task's evaluation seeds; an interrupted run resumes (same command)."""
     from splt_bench.harness.score import provenance
     from splt_bench.harness.score import score as run
 

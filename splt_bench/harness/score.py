@@ -1,14 +1,24 @@
 """``splt-bench score``: run an agent on a task's evaluation seeds and write a results file.
 
-A run that is interrupted (Ctrl-C) or stopped by a fatal error still writes the episodes that
-finished, with ``complete: false``, and then re-raises, so the command exits non-zero.
+The seeds run in chunks of ``chunk_size`` episodes (``--batch-size``, or the equal shares of
+``--workers``), recorded in the results: a batched agent's float sums and a sampling agent's
+draws (TT seeds its generator from a chunk's first seed) depend on which episodes run together.
+With ``--out`` the file is rewritten, ``complete: false``, as each chunk finishes, and a run that
+is interrupted (Ctrl-C) or stopped by a fatal error also writes the episodes that finished
+before it re-raises, so the command exits non-zero. The same command run again resumes
+(:func:`resume_from`): it keeps the finished chunks' episodes and runs the other chunks whole,
+so the results equal an uninterrupted run's for any agent whose episodes depend only on the
+chunk it is given (every built-in agent; an agent that carries random state from one batch to
+the next does not). Only the wall time, summed over the runs, differs.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -16,17 +26,17 @@ from tqdm import tqdm
 
 from splt_bench.agents.loader import LoadedAgent, is_checkpoint_folder
 from splt_bench.core.agents import UNDISCOUNTED, PredictionTerms
-from splt_bench.core.errors import OptionsError, SpltBenchError
+from splt_bench.core.errors import OptionsError, ResultsError, SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json
 from splt_bench.core.versions import RESULTS_SCHEMA_VERSION as SCHEMA_VERSION
 from splt_bench.core.versions import SCORING_VERSION, __version__, library_versions
 from splt_bench.harness.isolation import load_agent
 from splt_bench.harness.metrics import episode_record, summarize
-from splt_bench.harness.results import validate
+from splt_bench.harness.results import read_results, validate
 from splt_bench.harness.trace import trace_path, write_trace
 from splt_bench.harness.video import Filmer
-from splt_bench.rollout import EpisodeRecord, run_episodes
+from splt_bench.rollout import EpisodeRecord, episodes_at_once, run_episodes
 from splt_bench.tasks.registry import eval_options, get_spec
 from splt_bench.tasks.spec import TaskSpec
 
@@ -93,10 +103,17 @@ def provenance(label: str | None, dataset: Path | None, training_seed: int | Non
 
 def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: str,
                  records: list[EpisodeRecord], complete: bool, wall: float,
-                 overrides: dict[str, Any] | None = None) -> dict[str, Any]:
+                 overrides: dict[str, Any] | None = None, chunk: int | None = None,
+                 resumed: dict[int, dict[str, Any]] | None = None,
+                 resumed_terms: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``resumed``: episodes (seed -> episode entry) of an earlier, interrupted run of this
+    command, merged with ``records`` in seed order; ``chunk``: episodes scored together."""
     overrides = overrides or {}
-    terms = run_terms(records)
-    episodes = [episode_record(r.raw(), spec) for r in records]
+    by_seed = dict(resumed or {})
+    by_seed.update({r.seed: episode_record(r.raw(), spec) for r in records})
+    episodes = [by_seed[s] for s in seeds if s in by_seed]
+    terms = dataclasses.asdict(run_terms(records)) if records or resumed_terms is None \
+        else resumed_terms
     results = {
         "schema_version": SCHEMA_VERSION,
         "splt_bench_version": __version__,
@@ -108,16 +125,20 @@ def results_dict(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], split: s
                   "config": loaded.config},
         "dataset": overrides.get("dataset", loaded.dataset),
         "training_seed": overrides.get("training_seed", loaded.training_seed),
-        "eval_seeds": seeds,
+        "eval_seeds": [e["seed"] for e in episodes],
         "seed_split": split,
         "complete": complete,
         "scoring_version": SCORING_VERSION,
         "libraries": library_versions(),
-        "prediction_terms": dataclasses.asdict(terms),
+        "prediction_terms": terms,
         "wall_time_s": round(wall, 3),
         "episodes": episodes,
         "summary": summarize(episodes) if episodes else None,
     }
+    if chunk is not None:
+        results["chunk_size"] = chunk
+        if not complete:
+            results["planned_eval_seeds"] = seeds
     return results
 
 
@@ -159,50 +180,114 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
         raise OptionsError(f"--video = {video} should be >= 0")
     spec = get_spec(task_id).with_options(task_options)
     seeds = eval_seeds(spec, episodes, seed_slice, split)
+    together = (chunk_size(len(seeds), batch_size, workers) if fan_out
+                else episodes_at_once(spec, batch_size))
+    chunks = [seeds[i:i + together] for i in range(0, len(seeds), together)]
     loaded = agent if isinstance(agent, LoadedAgent) else load_agent(
         agent, spec, step_timeout, isolate, memory_gb)
     started = time.perf_counter()
-    finished: dict[int, EpisodeRecord] = {}
+    finished: dict[int, EpisodeRecord] = {}           # seed -> record, this run's
     filmer = Filmer(Path(out), seeds, 1.0 / spec.dt) if video else None
 
-    def on_record(k: int, record: EpisodeRecord) -> None:
-        finished[k] = record
-        if filmer is not None:
-            filmer.episode_done(k)
-
-    def write(records: list[EpisodeRecord], complete: bool) -> dict[str, Any]:
-        results = results_dict(spec, loaded, seeds if complete else [r.seed for r in records],
-                               split, records, complete, time.perf_counter() - started,
-                               overrides)
+    def write(complete: bool) -> dict[str, Any]:
+        records = [finished[s] for s in seeds if s in finished]
+        results = results_dict(spec, loaded, seeds, split, records, complete,
+                               earlier_wall + time.perf_counter() - started, overrides,
+                               together, resumed, resumed_terms)
         if records and trace and complete:
             results["trace_file"] = write_trace(trace_path(Path(out)), records,
                                                 run_terms(records))
-        if records:
+        if results["episodes"]:
             validate(results, f"results of {loaded.spec}")
             if out is not None:
                 atomic_write_json(Path(out), results)
         return results
 
     try:
-        with tqdm(total=len(seeds), unit="ep", desc=f"score {loaded.label} on {spec.id}",
-                  disable=not progress, dynamic_ncols=True) as bar:
+        resumed, resumed_terms, earlier_wall = {}, None, 0.0
+        if out is not None:
+            resumed, resumed_terms, earlier_wall = resume_from(
+                Path(out), results_dict(spec, loaded, seeds, split, [], False, 0.0, overrides,
+                                        together), chunks, trace or video > 0)
+        todo = [c for c in chunks if not all(s in resumed for s in c)]
+
+        def chunk_done(got: list[EpisodeRecord]) -> None:
+            finished.update({r.seed: r for r in got})
+            if out is not None:
+                write(complete=False)
+
+        with tqdm(total=len(seeds), initial=len(seeds) - sum(map(len, todo)), unit="ep",
+                  desc=f"score {loaded.label} on {spec.id}" + (" (resumed)" if resumed else ""),
+                  disable=not progress,
+                  dynamic_ncols=True) as bar:
             if fan_out:
-                records = _fan_out(spec, str(agent), seeds, batch_size, step_timeout, isolate,
-                                   memory_gb, executor, workers, bar.update, on_record)
+                for got in _fan_out(spec, str(agent), todo, batch_size, step_timeout, isolate,
+                                    memory_gb, executor, workers):
+                    bar.update(len(got))
+                    chunk_done(got)
             else:
-                records = run_episodes(spec, loaded.agent, seeds,
-                                       [eval_options(spec, s) for s in seeds],
-                                       batch_size=batch_size, on_done=bar.update,
-                                       on_record=on_record, film=range(min(video, len(seeds))),
-                                       on_frame=filmer.frame if filmer else None)
+                for chunk in todo:
+                    start = seeds.index(chunk[0])
+                    film = [k - start for k in range(min(video, len(seeds)))
+                            if start <= k < start + len(chunk)]
+
+                    def on_record(k: int, record: EpisodeRecord, start: int = start) -> None:
+                        finished[record.seed] = record
+                        if filmer is not None:
+                            filmer.episode_done(start + k)
+
+                    def on_frame(k: int, t: int, image, start: int = start) -> None:
+                        filmer.frame(start + k, t, image)
+
+                    got = run_episodes(spec, loaded.agent, chunk,
+                                       [eval_options(spec, s) for s in chunk],
+                                       batch_size=together, on_done=bar.update,
+                                       on_record=on_record, film=film,
+                                       on_frame=on_frame if filmer else None)
+                    chunk_done(got)
     except BaseException:
-        partial = [finished[k] for k in sorted(finished)]
-        if partial and out is not None:
-            write(partial, complete=False)
+        if finished and out is not None:
+            write(complete=False)
         raise
     finally:
         _close(loaded)
-    return write(records, complete=True)
+    return write(complete=True)
+
+
+RESUME_KEYS = ("schema_version", "splt_bench_version", "task", "task_options", "agent",
+               "dataset", "training_seed", "seed_split", "scoring_version", "libraries",
+               "chunk_size", "planned_eval_seeds")
+
+
+def resume_from(out: Path, fresh: dict[str, Any], chunks: list[list[int]], no_resume: bool
+                ) -> tuple[dict[int, dict[str, Any]], dict[str, Any] | None, float]:
+    """The episodes (seed -> entry) of the chunks an interrupted run of the same command
+    finished and left in ``out``, its prediction terms and wall time; nothing for a missing or
+    complete file (scored again and replaced). A partial run of anything else (another agent,
+    task option, library version, chunking...) is a one-line error: it is not overwritten."""
+    if not out.exists():
+        return {}, None, 0.0
+    old = read_results(out)
+    if old.get("complete") is not False:
+        return {}, None, 0.0
+    where = f"{out} holds an unfinished run"
+    if "planned_eval_seeds" not in old:
+        raise ResultsError(f"{where} from an older splt-bench that cannot be resumed; move it "
+                           "away to score from the start")
+    if no_resume:
+        raise OptionsError(f"{where}; --trace and --video runs do not resume: move it away to "
+                           "score from the start")
+    fresh = json.loads(json.dumps(fresh))            # tuples as lists, as the file has them
+    differ = next((k for k in RESUME_KEYS if old.get(k) != fresh[k]), None)
+    if differ is not None:
+        raise ResultsError(f"{where} with another {differ}; re-run its own command to resume "
+                           "it, or move it away")
+    validate(old, str(out))
+    episodes = {e["seed"]: e for e in old["episodes"]}
+    if len(episodes) != len(old["episodes"]) or not set(episodes) <= set(old["planned_eval_seeds"]):
+        raise ResultsError(f"{where} with repeated or unplanned seeds; move it away")
+    done = [s for c in chunks if all(s in episodes for s in c) for s in c]
+    return {s: episodes[s] for s in done}, old["prediction_terms"], float(old["wall_time_s"])
 
 
 def _close(loaded: LoadedAgent) -> None:
@@ -230,20 +315,13 @@ def chunk_size(seeds: int, batch_size: int, workers: int) -> int:
     return min(batch_size, math.ceil(seeds / workers))
 
 
-def _fan_out(spec: TaskSpec, agent: str, seeds: list[int], batch_size: int,
+def _fan_out(spec: TaskSpec, agent: str, chunks: list[list[int]], batch_size: int,
              step_timeout: float, isolate: bool, memory_gb: float | None, executor: Executor,
-             workers: int, on_done, on_record) -> list[EpisodeRecord]:
+             workers: int) -> Iterator[list[EpisodeRecord]]:
+    """Each chunk's records, in chunk order, scored ``workers`` chunks at a time."""
     head, sep, rest = agent.partition(":")
     if is_checkpoint_folder(head):    # the same folder from any worker's working directory
         agent = str(Path(head).resolve()) + sep + rest
-    size = chunk_size(len(seeds), batch_size, workers)
-    chunks = [seeds[i:i + size] for i in range(0, len(seeds), size)]
     items = ((spec.id, dict(spec.options), agent, chunk, batch_size, step_timeout, isolate,
               memory_gb) for chunk in chunks)
-    records: list[EpisodeRecord] = []
-    for got in ordered_map(executor, score_chunk, items, workers):
-        for record in got:
-            on_record(len(records), record)
-            records.append(record)
-        on_done(len(got))
-    return records
+    return ordered_map(executor, score_chunk, items, workers)
