@@ -209,13 +209,17 @@ def run_cell(cell: Cell, out: str) -> dict[str, Any]:
                                  "results": str(target.relative_to(out_path)),
                                  "scored_this_run": not _done(target)}
         if entry["scored_this_run"]:
+            resumed = target.exists()        # an unfinished run of this cell: score resumes it
             t0 = time.perf_counter()
             results = score(cell.task_id, agent, cell.episodes, out=target,
                             progress=False)
             wall = time.perf_counter() - t0
-            entry.update(score_wall_s=round(wall, 3),
+            # a resumed run's rate over the wall time of all its runs (the results' own sum)
+            rate_wall = results["wall_time_s"] if resumed else wall
+            entry.update(score_wall_s=round(wall, 3), resumed=resumed,
                          episodes=len(results["episodes"]),
-                         episodes_per_min=round(60.0 * len(results["episodes"]) / wall, 3))
+                         episodes_per_min=round(60.0 * len(results["episodes"])
+                                                / max(rate_wall, 1e-9), 3))
         report["scores"].append(entry)
     return report
 
