@@ -218,32 +218,15 @@ def score(task_id: str, agent: str | LoadedAgent, episodes: int | None = None,
 
         with tqdm(total=len(seeds), initial=len(seeds) - sum(map(len, todo)), unit="ep",
                   desc=f"score {loaded.label} on {spec.id}" + (" (resumed)" if resumed else ""),
-                  disable=not progress,
-                  dynamic_ncols=True) as bar:
+                  disable=not progress, dynamic_ncols=True) as bar:
             if fan_out:
                 for got in _fan_out(spec, str(agent), todo, batch_size, step_timeout, isolate,
                                     memory_gb, executor, workers):
                     bar.update(len(got))
                     chunk_done(got)
             else:
-                for chunk in todo:
-                    start = seeds.index(chunk[0])
-                    film = [k - start for k in range(min(video, len(seeds)))
-                            if start <= k < start + len(chunk)]
-
-                    def on_record(k: int, record: EpisodeRecord, start: int = start) -> None:
-                        finished[record.seed] = record
-                        if filmer is not None:
-                            filmer.episode_done(start + k)
-
-                    def on_frame(k: int, t: int, image, start: int = start) -> None:
-                        filmer.frame(start + k, t, image)
-
-                    got = run_episodes(spec, loaded.agent, chunk,
-                                       [eval_options(spec, s) for s in chunk],
-                                       batch_size=together, on_done=bar.update,
-                                       on_record=on_record, film=film,
-                                       on_frame=on_frame if filmer else None)
+                for got in _local(spec, loaded, seeds, todo, video, filmer, bar.update,
+                                  finished.__setitem__):
                     chunk_done(got)
     except BaseException:
         if finished and out is not None:
@@ -288,6 +271,29 @@ def resume_from(out: Path, fresh: dict[str, Any], chunks: list[list[int]], no_re
         raise ResultsError(f"{where} with repeated or unplanned seeds; move it away")
     done = [s for c in chunks if all(s in episodes for s in c) for s in c]
     return {s: episodes[s] for s in done}, old["prediction_terms"], float(old["wall_time_s"])
+
+
+def _local(spec: TaskSpec, loaded: LoadedAgent, seeds: list[int], chunks: list[list[int]],
+           video: int, filmer: Filmer | None, on_done, on_record) -> Iterator[list[EpisodeRecord]]:
+    """Each chunk's records, scored in this process by ``loaded``; ``on_record(seed, record)``
+    as each episode ends (an interrupted chunk keeps them), the first ``video`` of ``seeds``
+    filmed."""
+    for chunk in chunks:
+        start = seeds.index(chunk[0])
+
+        def episode_done(k: int, record: EpisodeRecord, start: int = start) -> None:
+            on_record(record.seed, record)
+            if filmer is not None:
+                filmer.episode_done(start + k)
+
+        def frame(k: int, t: int, image: Any, start: int = start) -> None:
+            filmer.frame(start + k, t, image)
+
+        yield run_episodes(spec, loaded.agent, chunk, [eval_options(spec, s) for s in chunk],
+                           batch_size=len(chunk), on_done=on_done, on_record=episode_done,
+                           film=[k - start for k in range(start, start + len(chunk))
+                                 if k < video],
+                           on_frame=frame if filmer else None)
 
 
 def _close(loaded: LoadedAgent) -> None:
