@@ -270,7 +270,8 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
             raise ResultsError(f"{path}: scored on '{results['seed_split']}' seeds; leaderboard "
                                "tables use evaluation seeds only")
         if not results["complete"]:
-            raise ResultsError(f"{path}: an interrupted run (complete: false); score it again")
+            raise ResultsError(f"{path}: an interrupted run (complete: false); re-run its score "
+                               "command to finish it")
         try:                                  # task checked against the registry by load_results
             task = table_name(results)
         except ResultsError as e:
