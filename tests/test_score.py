@@ -25,7 +25,6 @@ def _interrupt_in_third_chunk(monkeypatch, seen_on_disk):
         return real(spec, agent, seeds, options, on_record=on_record, **kw)
 
     monkeypatch.setattr(score_module, "run_episodes", run)
-    return calls
 
 
 def _spy(monkeypatch):
