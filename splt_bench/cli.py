@@ -511,6 +511,10 @@ def train(
     eval_every: Annotated[int | None, typer.Option(
         help="score the model on the task's tuning seeds every N updates (and at the end) "
              "into <out>/curve.json and curve.png")] = None,
+    keep_every: Annotated[int | None, typer.Option(
+        help="keep the weights every N updates in <out>/snapshots/, to score a learning curve "
+             "afterwards with `splt-bench curve` (for runs too slow to score while they "
+             "train)")] = None,
     eval_episodes: Annotated[int, typer.Option(help="tuning episodes per curve point")] = 50,
     eval_task: Annotated[str | None, typer.Option(
         help="task of the curve (default: the dataset's)")] = None,
@@ -528,6 +532,7 @@ def train(
     _positive("--threads", threads)
     _positive("--checkpoint-every", checkpoint_every)
     _positive("--eval-every", eval_every)
+    _positive("--keep-every", keep_every)
     _positive("--eval-episodes", eval_episodes)
     curve = None
     if eval_every is not None:
@@ -538,7 +543,7 @@ def train(
         curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
     fields = parse_params(model_options.split(":"), model_options) if model_options else {}
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
-               curve, eval_every or 0, fields, dropout_masks, checkpoint_every)
+               curve, eval_every or 0, fields, dropout_masks, checkpoint_every, keep_every or 0)
     logs = meta["final_logs"]
     if meta.get("untrained_plan_steps"):
         out.print(f"[yellow]note: the planner's last {meta['untrained_plan_steps']} steps lie "
@@ -553,6 +558,51 @@ def train(
     if curve is not None:
         out.print(f"learning curve ({len(curve.points)} points) in {out_dir}/curve.json and "
                   "curve.png")
+
+
+@app.command()
+@_errors
+def curve(
+    run: Annotated[Path, typer.Argument(help="a finished training run (checkpoint folder) "
+                                             "trained with --keep-every")],
+    episodes: Annotated[int, typer.Option(help="tuning episodes per curve point")] = 50,
+    out_dir: Annotated[Path | None, typer.Option(
+        "--out", help="folder for curve.json and curve.png (default: the run)")] = None,
+    task: Annotated[str | None, typer.Option(help="task of the curve (default: the run's)")]
+    = None,
+    agent: Annotated[str | None, typer.Option(
+        help="agent options for the curve, k=v[:k=v] (e.g. target=0.85 for DT)")] = None,
+    batch_size: Annotated[int, typer.Option(help="episodes run at once")] = 256,
+    threads: Annotated[int | None, typer.Option(help="torch threads")] = None,
+) -> None:
+    """Score a trained run's weight snapshots (train --keep-every) and its final weights on
+    the task's tuning seeds: a learning curve made after training; resumes."""
+    from splt_bench.agents.loader import check_ranges, parse_params
+    from splt_bench.harness.curves import curve_of_run
+
+    _positive("--episodes", episodes)
+    _positive("--batch-size", batch_size)
+    _positive("--threads", threads)
+    if threads:
+        import torch
+
+        torch.set_num_threads(threads)
+    options = parse_params(agent.split(":"), agent) if agent else {}
+    check_ranges(options, agent or "")
+    import time
+
+    started, scored = time.perf_counter(), 0
+    for i, n, point in curve_of_run(run, episodes, out_dir, options, task, batch_size):
+        if point is None:
+            out.print(f"point {i}/{n}: already in the curve", highlight=False)
+            continue
+        scored += 1
+        rate = (time.perf_counter() - started) / scored
+        out.print(f"point {i}/{n}: {point['updates']} updates, success "
+                  f"{point['success_rate']:.1f} %, driving score {point['driving_score']:.1f}, "
+                  f"return {point['return']:.1f} ({point['eval_wall_s']:.0f} s; ETA "
+                  f"{rate * (n - i):.0f} s)", highlight=False)
+    out.print(f"learning curve in {out_dir or run}/curve.json and curve.png")
 
 
 @app.command()

@@ -123,6 +123,29 @@ def test_learning_curve_scores_tuning_seeds_and_leaves_the_weights_alone(small_d
     assert (curved / "curve.png").read_bytes()[:4] == b"\x89PNG"
 
 
+def test_a_curve_scored_afterwards_from_snapshots_equals_the_one_scored_while_training(
+        small_dataset, tmp_path):
+    import json
+
+    from splt_bench.harness.curves import LearningCurve, curve_of_run
+    from splt_bench.models.recipes import fit
+
+    run, later = tmp_path / "run", tmp_path / "later"
+    curve = LearningCurve(run, "dt", 4, agent_options={"target": 0.9})
+    fit("dt", small_dataset, 0, run, updates=6, progress=False, evaluate=curve, eval_every=4,
+        keep_every=4)
+    assert [u for u, _ in checkpoint.snapshots(run)] == [4]      # not the final weights
+    scored = list(curve_of_run(run, 4, later, {"target": 0.9}))
+    assert [(i, n, p["updates"]) for i, n, p in scored] == [(1, 2, 4), (2, 2, 6)]
+
+    def points(folder):
+        curve = json.loads((folder / "curve.json").read_text())
+        return [{k: v for k, v in p.items() if k != "eval_wall_s"} for p in curve["points"]]
+
+    assert points(later) == points(run)
+    assert [p for *_, p in curve_of_run(run, 4, later, {"target": 0.9})] == [None, None]
+
+
 def test_the_nocrash_recipe_trains_the_papers_nocrash_iql(small_dataset, tmp_path):
     import json
 

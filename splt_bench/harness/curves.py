@@ -5,11 +5,16 @@ success, driving score, collisions/km, wall time) and ``curve.png``. The evaluat
 model kind's own agent (its default options unless ``agent_options`` say otherwise) in this
 process, and restores torch's random state afterwards, so a run with a curve trains the same
 weights as one without (test). An interrupted run resumes with the points it had.
+
+A run too slow to score while it trains keeps weight snapshots instead (``train --keep-every
+N``); ``splt-bench curve RUN`` then scores each snapshot and the final weights the same way
+(:func:`curve_of_run`), skipping points the curve already has, so it resumes too.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +25,7 @@ from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.io import atomic_write_bytes, atomic_write_json, read_json
 from splt_bench.core.resolve import resolve
 from splt_bench.harness.score import eval_seeds, score
-from splt_bench.models import registry
+from splt_bench.models import checkpoint, registry
 from splt_bench.tasks.registry import get_spec
 
 CURVE_METRICS = ("return", "success_rate", "driving_score", "collisions_per_km")
@@ -58,7 +63,8 @@ class LearningCurve:
                                  "remove it or pass another --out")
         return [p for p in old["points"] if isinstance(p, dict)]
 
-    def __call__(self, updates: int, model: torch.nn.Module, meta: dict[str, Any]) -> None:
+    def __call__(self, updates: int, model: torch.nn.Module, meta: dict[str, Any]
+                 ) -> dict[str, Any]:
         started = time.perf_counter()
         if self.spec is None:                        # the task of the dataset being trained on
             self.spec = get_spec(meta["task_id"])
@@ -78,12 +84,36 @@ class LearningCurve:
                  "eval_wall_s": round(time.perf_counter() - started, 1)}
         self.points = [p for p in self.points if p.get("updates", 0) < updates] + [point]
         self.write()
+        return point
 
     def write(self) -> None:
         curve = {"task": self.spec.id, "kind": self.kind, "split": "tune", "seeds": self.seeds,
                  "agent_options": self.options, "points": self.points}
         atomic_write_json(self.out / FILE, curve)
         atomic_write_bytes(self.out / "curve.png", plot([curve]))
+
+
+def curve_of_run(run: Path, episodes: int, out: Path | None = None,
+                 agent_options: dict[str, Any] | None = None, task_id: str | None = None,
+                 batch_size: int = 256) -> Iterator[tuple[int, int, dict[str, Any] | None]]:
+    """Score a finished run's snapshots and final weights on the first ``episodes`` tuning seeds
+    into ``out/curve.json`` (default: the run folder), in order of updates.
+
+    Yields (points done, points in all, the point or None where the curve already had it).
+    """
+    run = Path(run)
+    final, config, meta = checkpoint.load(run)
+    kept = [(u, w) for u, w in checkpoint.snapshots(run) if u < meta.get("updates", 0)]
+    curve = LearningCurve(out or run, config["kind"], episodes,
+                          task_id or meta.get("task_id"), agent_options, batch_size)
+    todo = [*kept, (meta.get("updates", 0), None)]
+    for i, (updates, weights) in enumerate(todo, 1):
+        if any(p.get("updates") == updates for p in curve.points):
+            yield i, len(todo), None
+            continue
+        # a new point drops the curve's later ones (as in training), which are then scored again
+        model = final if weights is None else checkpoint.load(run, weights)[0]
+        yield i, len(todo), curve(updates, model, meta)
 
 
 def plot(curves: list[dict[str, Any]], labels: list[str] | None = None) -> bytes:

@@ -5,7 +5,9 @@
     train_meta.json     dataset id and manifest sha256, training seed, versions, loss history
 
 Training states for resume live in ``checkpoints/step-NNNNNN/`` (model, optimiser and sampler
-state, written into a temp folder that is renamed when complete).
+state, written into a temp folder that is renamed when complete). ``train --keep-every N`` also
+keeps the weights every N updates in ``snapshots/step-NNNNNNN.safetensors``, for a learning curve
+scored afterwards (``splt-bench curve``).
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from splt_bench.models import registry
 from splt_bench.models.config import LEGACY_TRAIN
 
 TRAINING_STATES = "checkpoints"
+SNAPSHOTS = "snapshots"
 # bounds on a checkpoint's config, checked before anything is allocated (configs are untrusted)
 MAX_INT_FIELD = 65536          # any integer model setting (dims, layers, window, bins, ...)
 MAX_PARAMETERS = 500_000_000   # 2 GB of float32
@@ -106,16 +109,20 @@ def build(kind: str, model_cfg: dict[str, Any], where: str,
     return model_cls(cfg)
 
 
-def load(path: Path) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any]]:
-    """(model in eval mode, config.json, train_meta.json) of a checkpoint folder."""
+def load(path: Path, weights: Path | None = None
+         ) -> tuple[torch.nn.Module, dict[str, Any], dict[str, Any]]:
+    """(model in eval mode, config.json, train_meta.json) of a checkpoint folder; ``weights``
+    loads another weights file of the same run (a snapshot) instead of its final weights."""
     path = Path(path)
     for name in FILES:
         if not (path / name).is_file():
             raise CheckpointError(f"{path / name}: missing from the checkpoint folder")
+    if weights is not None and not Path(weights).is_file():
+        raise CheckpointError(f"{weights}: no such weights file")
     config = read_json(path / "config.json", "checkpoint config")
     if not isinstance(config, dict) or not isinstance(config.get("model"), dict):
         raise CheckpointError(f"{path / 'config.json'}: field 'model' is missing")
-    weights_file = str(path / "model.safetensors")
+    weights_file = str(path / "model.safetensors" if weights is None else weights)
     try:
         with safe_open(weights_file, "pt") as f:       # the header only: no tensor is read
             shapes = {k: tuple(f.get_slice(k).get_shape()) for k in f.keys()}  # noqa: SIM118
@@ -159,6 +166,23 @@ def save_training_state(out: Path, update: int, model: torch.nn.Module,
         shutil.rmtree(tmp, ignore_errors=True)
     for old in sorted(root.glob("step-*"))[:-2]:
         shutil.rmtree(old, ignore_errors=True)
+
+
+def save_snapshot(out: Path, update: int, model: torch.nn.Module) -> None:
+    """Keep the weights after ``update`` updates in ``out/snapshots/`` (atomic)."""
+    atomic_write(out / SNAPSHOTS / f"step-{update:07d}.safetensors",
+                 lambda tmp: save_file(_state(model), str(tmp)))
+
+
+def snapshots(out: Path) -> list[tuple[int, Path]]:
+    """(updates, weights file) of a run's snapshots, in order of updates."""
+    found = []
+    for path in sorted((Path(out) / SNAPSHOTS).glob("step-*.safetensors")):
+        digits = path.name[len("step-"):-len(".safetensors")]
+        if not digits.isdigit():
+            raise CheckpointError(f"{path}: not a snapshot name (step-NNNNNNN.safetensors)")
+        found.append((int(digits), path))
+    return found
 
 
 def latest_training_state(out: Path) -> Path | None:

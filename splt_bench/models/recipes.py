@@ -92,7 +92,7 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
         updates: int | None = None, bf16: bool | None = None, threads: int | None = None,
         progress: bool = True, evaluate: Evaluate | None = None, eval_every: int = 0,
         model_fields: dict[str, Any] | None = None, dropout_masks: str | None = None,
-        checkpoint_every: int | None = None) -> dict[str, Any]:
+        checkpoint_every: int | None = None, keep_every: int = 0) -> dict[str, Any]:
     """Train ``kind`` on a dataset into ``out``; on a finished run of the same settings, return
     its metadata with ``already_trained`` (before the windows are built). ``model_fields``
     override the model config (the task's ``[models.<kind>]`` values and the recipe's)."""
@@ -147,4 +147,5 @@ def fit(kind: str, dataset_path: Path, seed: int, out: Path, recipe: str = "cpu"
             model.fit_discretiser(windows)
         else:
             model.norm.set(dataset.stats(mcfg.gamma))
-        return train(model, kind, windows, cfg, out, meta, progress, evaluate, eval_every)
+        return train(model, kind, windows, cfg, out, meta, progress, evaluate, eval_every,
+                     keep_every)

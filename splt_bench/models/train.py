@@ -100,12 +100,14 @@ def _evaluate(evaluate: Evaluate, done: int, model: torch.nn.Module, meta: dict[
 
 def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg: TrainConfig,
           out: Path, meta: dict[str, Any], progress: bool = True,
-          evaluate: Evaluate | None = None, eval_every: int = 0) -> dict[str, Any]:
+          evaluate: Evaluate | None = None, eval_every: int = 0, keep_every: int = 0
+          ) -> dict[str, Any]:
     """Train ``model`` on ``windows`` and save the final checkpoint folder ``out``.
 
     ``evaluate(updates_done, model, meta)`` is called every ``eval_every`` updates and after
     the last one, with the model in eval mode; torch's global random state is restored after
-    it, so the weights are those of a run without evaluations.
+    it, so the weights are those of a run without evaluations. ``keep_every`` keeps the weights
+    every N updates before the last in ``out/snapshots/`` (for a curve scored afterwards).
     """
     if cfg.threads:
         torch.set_num_threads(cfg.threads)
@@ -150,6 +152,8 @@ def train(model: torch.nn.Module, kind: str, windows: dict[str, np.ndarray], cfg
         if evaluate is not None and eval_every and (done % eval_every == 0
                                                     or done == cfg.updates):
             _evaluate(evaluate, done, model, meta)
+        if keep_every and done % keep_every == 0 and done < cfg.updates:
+            checkpoint.save_snapshot(out, done, model)
         if done % cfg.checkpoint_every == 0 and done < cfg.updates:
             checkpoint.save_training_state(out, done, model, optimiser, sampler, kind,
                                            _run_identity(model, cfg), history)
