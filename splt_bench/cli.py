@@ -589,15 +589,13 @@ def curve(
         torch.set_num_threads(threads)
     options = parse_params(agent.split(":"), agent) if agent else {}
     check_ranges(options, agent or "")
-    import time
-
-    started, scored = time.perf_counter(), 0
+    walls: list[float] = []
     for i, n, point in curve_of_run(run, episodes, out_dir, options, task, batch_size):
         if point is None:
             out.print(f"point {i}/{n}: already in the curve", highlight=False)
             continue
-        scored += 1
-        rate = (time.perf_counter() - started) / scored
+        walls.append(point["eval_wall_s"])
+        rate = sum(walls) / len(walls)
         out.print(f"point {i}/{n}: {point['updates']} updates, success "
                   f"{point['success_rate']:.1f} %, driving score {point['driving_score']:.1f}, "
                   f"return {point['return']:.1f} ({point['eval_wall_s']:.0f} s; ETA "
