@@ -59,6 +59,16 @@ def _positive(name: str, value: int | float | None, low: float = 1) -> None:
         raise SpltBenchError(f"{name} = {value} should be at least {low:g}")
 
 
+def _kv_options(text: str | None, agent: bool = True) -> dict:
+    """An option's ``k=v[:k=v]`` fields (empty for none); an agent's numeric ones range-checked."""
+    from splt_bench.agents.loader import check_ranges, parse_params
+
+    fields = parse_params(text.split(":"), text) if text else {}
+    if agent:
+        check_ranges(fields, text or "")
+    return fields
+
+
 @app.command()
 @_errors
 def tasks() -> None:
@@ -525,7 +535,6 @@ def train(
                         "(e.g. failure_weight=30 for SPLT)")] = None,
 ) -> None:
     """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
-    from splt_bench.agents.loader import check_ranges, parse_params
     from splt_bench.models.recipes import fit
 
     _positive("--updates", updates)
@@ -538,10 +547,8 @@ def train(
     if eval_every is not None:
         from splt_bench.harness.curves import LearningCurve
 
-        options = parse_params(eval_agent.split(":"), eval_agent) if eval_agent else {}
-        check_ranges(options, eval_agent or "")
-        curve = LearningCurve(out_dir, model, eval_episodes, eval_task, options)
-    fields = parse_params(model_options.split(":"), model_options) if model_options else {}
+        curve = LearningCurve(out_dir, model, eval_episodes, eval_task, _kv_options(eval_agent))
+    fields = _kv_options(model_options, agent=False)
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
                curve, eval_every or 0, fields, dropout_masks, checkpoint_every, keep_every or 0)
     logs = meta["final_logs"]
@@ -577,7 +584,6 @@ def curve(
 ) -> None:
     """Score a trained run's weight snapshots (train --keep-every) and its final weights on
     the task's tuning seeds: a learning curve made after training; resumes."""
-    from splt_bench.agents.loader import check_ranges, parse_params
     from splt_bench.harness.curves import curve_of_run
 
     _positive("--episodes", episodes)
@@ -587,8 +593,7 @@ def curve(
         import torch
 
         torch.set_num_threads(threads)
-    options = parse_params(agent.split(":"), agent) if agent else {}
-    check_ranges(options, agent or "")
+    options = _kv_options(agent)
     walls: list[float] = []
     for i, n, point in curve_of_run(run, episodes, out_dir, options, task, batch_size):
         if point is None:

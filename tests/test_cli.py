@@ -43,6 +43,11 @@ def test_errors_are_one_line_with_exit_code_2(tmp_path):
         (("leaderboard", tmp_path / "missing"), "no such results file"),
         (("train", "bc", "--dataset", tmp_path, "--out", tmp_path / "run", "--checkpoint-every",
           "0"), "--checkpoint-every = 0 should be at least 1"),
+        (("train", "tt", "--dataset", tmp_path, "--out", tmp_path / "run", "--eval-every", 5,
+          "--eval-agent", "beam_width=0"), "beam_width = 0 should be an integer in [1, 4096]"),
+        (("train", "splt", "--dataset", tmp_path, "--out", tmp_path / "run", "--model",
+          "window"), "parameter 'window' should be key=value"),
+        (("curve", tmp_path, "--agent", "horizon=2.5"), "horizon = 2.5 should be an integer"),
     ]
     for args, message in cases:
         result = invoke(*args)

@@ -103,10 +103,11 @@ def curve_of_run(run: Path, episodes: int, out: Path | None = None,
     """
     run = Path(run)
     final, config, meta = checkpoint.load(run)
-    kept = [(u, w) for u, w in checkpoint.snapshots(run) if u < meta.get("updates", 0)]
+    trained = meta.get("updates", 0)
+    kept = [(u, w) for u, w in checkpoint.snapshots(run) if u < trained]
     curve = LearningCurve(out or run, config["kind"], episodes,
                           task_id or meta.get("task_id"), agent_options, batch_size)
-    todo = [*kept, (meta.get("updates", 0), None)]
+    todo = [*kept, (trained, None)]
     for i, (updates, weights) in enumerate(todo, 1):
         if any(p.get("updates") == updates for p in curve.points):
             yield i, len(todo), None
