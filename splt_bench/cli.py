@@ -473,12 +473,15 @@ def print_summary(results: dict) -> None:
 def leaderboard(
     results: Annotated[list[Path], typer.Argument(help="results files or folders")],
     out_dir: Annotated[Path, typer.Option("--out", help="output folder")] = Path("leaderboard"),
+    eval_seeds: Annotated[str | None, typer.Option(
+        help="A:B: compare every row on evaluation seeds A to B-1 only (each file must hold "
+             "them), e.g. when one row was scored on fewer episodes")] = None,
 ) -> None:
     """Regenerate tables (Markdown, CSV), plots and an HTML page from results files."""
     from splt_bench.harness.leaderboard import markdown, publish
 
-    for task, rows in publish(results, out_dir).items():
-        out.print(markdown(task, rows), highlight=False)
+    for task, rows in publish(results, out_dir, eval_seeds).items():
+        out.print(markdown(task, rows, eval_seeds), highlight=False)
     out.print(f"written to {out_dir}/tables, {out_dir}/plots and {out_dir}/index.html")
 
 

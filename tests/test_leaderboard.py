@@ -113,6 +113,24 @@ def test_runs_of_other_configurations_are_other_rows(results_dir, tmp_path):
     assert sorted(len(r.runs) for r in trained) == [1, 3]
 
 
+def test_rows_scored_on_fewer_episodes_compare_on_the_same_seeds(results_dir, tmp_path):
+    """leaderboard --eval-seeds A:B: every file cut to the same episodes, summaries recomputed."""
+    shutil.copytree(results_dir, tmp_path / "r")
+    score("brake-or-go-v1", "autopilot:z_p=0.4", 10, progress=False,
+          out=tmp_path / "r" / "short.json", overrides={"label": "again"})
+    whole = {r.label: r for r in build_rows(collect([tmp_path / "r"]))["brake-or-go-v1"]}
+    same = {r.label: r for r in build_rows(collect([tmp_path / "r"]), "0:10")["brake-or-go-v1"]}
+    assert whole["autopilot:z_p=0.4"].episodes == 20 and same["autopilot:z_p=0.4"].episodes == 10
+    assert same["autopilot:z_p=0.4"].value("return") == same["again"].value("return")
+    assert same["autopilot:z_p=0.4"].value("return") != whole["autopilot:z_p=0.4"].value("return")
+    assert same["trained"].failures == 0 and same["trained"].seeds == [0, 1, 2]
+    assert {r.key for r in same.values()} == {r.key for r in whole.values()}
+    assert "restricted to evaluation seeds 0:10" in markdown("brake-or-go-v1", list(same.values()),
+                                                             "0:10")
+    with pytest.raises(ResultsError, match=r"short.json: no episodes for evaluation seeds 10-14"):
+        build_rows(collect([tmp_path / "r"]), "0:15")
+
+
 def test_a_config_field_added_later_at_its_default_is_the_same_row():
     """An older checkpoint's config lacks the fields its kind gained since; at their defaults
     it is the configuration a new run has (as a checkpoint loads), else another row."""
@@ -204,18 +222,24 @@ def test_rescore_brings_legacy_files_to_the_current_version(tmp_path, name):
     assert rescore(path) == (results, False)          # idempotent, bytes untouched
 
 
-@pytest.mark.parametrize("folder", ["leaderboard",
-                                    "leaderboard/diagnostics/failure-weight/highway-leaderboard-v2"])
-def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path, folder):
-    root = Path(__file__).resolve().parent.parent / folder
-    shutil.copytree(root / "results", tmp_path / "results")     # the page links results/...
-    publish([tmp_path / "results"], tmp_path)
+@pytest.mark.parametrize("folder, results, seed_slice", [
+    ("leaderboard", "leaderboard/results", None),
+    ("leaderboard/diagnostics/failure-weight/highway-leaderboard-v2",
+     "leaderboard/diagnostics/failure-weight/highway-leaderboard-v2/results", None),
+    ("leaderboard/same-seeds/highway-leaderboard-v2", "leaderboard/results/highway-leaderboard-v2",
+     "0:20")])
+def test_committed_leaderboard_is_regenerated_byte_for_byte(tmp_path, folder, results, seed_slice):
+    repo = Path(__file__).resolve().parent.parent
+    root = repo / folder
+    shutil.copytree(repo / results, tmp_path / results)     # the page links the results files
+    publish([tmp_path / results], tmp_path / folder, seed_slice)
+    command = f"splt-bench leaderboard {results} --out {folder}" + (
+        f" --eval-seeds {seed_slice}" if seed_slice else "")
     for sub in ("tables", "plots"):
         for committed in sorted((root / sub).iterdir()):
-            assert (tmp_path / sub / committed.name).read_bytes() == committed.read_bytes(), (
-                f"{committed} is stale: run `splt-bench leaderboard {folder}/results "
-                f"--out {folder}`")
-    assert (tmp_path / "index.html").read_bytes() == (root / "index.html").read_bytes()
+            assert (tmp_path / folder / sub / committed.name).read_bytes() == (
+                committed.read_bytes()), f"{committed} is stale: run `{command}`"
+    assert (tmp_path / folder / "index.html").read_bytes() == (root / "index.html").read_bytes()
 
 
 def test_splt1_results_are_read_by_upgrading_in_memory(tmp_path):

@@ -260,9 +260,27 @@ def data_tag(results: dict[str, Any]) -> str:
     return f" (data {sha[:8]})" if published is not None and sha != published else ""
 
 
-def build_rows(files: list[Path]) -> dict[str, list[Row]]:
+def restrict(results: dict[str, Any], seed_slice: str, where: str) -> dict[str, Any]:
+    """The results on evaluation seeds ``A:B`` only (summary recomputed), so that rows scored
+    on different numbers of episodes compare on the same ones; every seed must be there."""
+    from splt_bench.harness.metrics import summarize
+    from splt_bench.harness.score import eval_seeds
+    from splt_bench.tasks.registry import get_spec
+
+    seeds = eval_seeds(get_spec(results["task"]["id"]), seed_slice=seed_slice)
+    by_seed = {e["seed"]: e for e in results["episodes"]}
+    missing = [s for s in seeds if s not in by_seed]
+    if missing:
+        raise ResultsError(f"{where}: no episodes for evaluation seeds {_seed_ranges(missing)} "
+                           f"of --eval-seeds {seed_slice} (it has {_seed_ranges(sorted(by_seed))})")
+    episodes = [by_seed[s] for s in seeds]
+    return {**results, "episodes": episodes, "eval_seeds": seeds, "summary": summarize(episodes)}
+
+
+def build_rows(files: list[Path], seed_slice: str | None = None) -> dict[str, list[Row]]:
     """table name (:func:`table_name`) -> rows sorted by the table's headline metric (best
-    first), then label."""
+    first), then label. ``seed_slice`` (``A:B``) keeps evaluation seeds A to B - 1 of every
+    file (:func:`restrict`); row ids stay those of the whole files."""
     groups: dict[str, dict[str, Row]] = defaultdict(dict)
     for path in files:
         results = load_results(path)
@@ -277,6 +295,8 @@ def build_rows(files: list[Path]) -> dict[str, list[Row]]:
         except ResultsError as e:
             raise ResultsError(f"{path}: {e}") from None
         key = group_key(results)
+        if seed_slice is not None:
+            results = restrict(results, seed_slice, str(path))
         options = "".join(f" @ {k}={v:g}" for k, v in sorted(results["task_options"].items()))
         label = results["agent"]["label"] + options + data_tag(results)
         row = groups[task].setdefault(key, Row(label, key, []))
@@ -347,7 +367,16 @@ def _seed_ranges(seeds: list[int]) -> str:
     return ",".join(parts)
 
 
-def markdown(task: str, rows: list[Row]) -> str:
+def same_seeds_note(seed_slice: str | None) -> str:
+    """The sentence a table made with ``--eval-seeds A:B`` carries ('' for whole files)."""
+    if seed_slice is None:
+        return ""
+    return (f"Every row is restricted to evaluation seeds {seed_slice} (--eval-seeds "
+            f"{seed_slice}): the same episodes for every row, whatever its files hold beyond "
+            "them. Row ids are those of the whole-files table.")
+
+
+def markdown(task: str, rows: list[Row], seed_slice: str | None = None) -> str:
     info = task_board(task)
     cols = columns(task)
     header = ["Agent", "Seeds", "Episodes", *(c[1] for c in cols), "Failures", "Row id"]
@@ -364,6 +393,8 @@ def markdown(task: str, rows: list[Row]) -> str:
                       "published dataset id whose manifest (sha256 XXXXXXXX...) is not the "
                       "published one: a regeneration that came out different, never pooled "
                       "with runs on the published bytes.")
+    if seed_slice is not None:
+        lines[-2] += " " + same_seeds_note(seed_slice)
     if info.get("note"):
         lines += [md_escape(info["note"]), ""]
     lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -496,14 +527,15 @@ def _rel(path: Path, out: Path) -> str:
 
 
 def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]],
-              out: Path) -> str:
+              out: Path, seed_slice: str | None = None) -> str:
     esc = html.escape
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>splt-bench leaderboard"
              f"</title><style>{_STYLE}</style></head><body>", "<h1>splt-bench leaderboard</h1>",
              f"<p>Scoring version {esc(SCORING_VERSION)}. Click a column header to sort. Values "
              "are the mean over evaluation episodes (with several training seeds: mean ± std "
              "across seeds); hover a cell for its 95 % interval. <span class='paper'>paper "
-             "X</span> is the SPLT paper's number for the same method.</p>",
+             "X</span> is the SPLT paper's number for the same method."
+             + (f" {esc(same_seeds_note(seed_slice))}" if seed_slice else "") + "</p>",
              "<h2>Metrics</h2><table id='definitions'><tr><th>metric</th><th>definition</th>"
              "</tr>"]
     parts += [f"<tr><td>{esc(h)}</td><td style='text-align:left'>{esc(DEFINITIONS[k])}</td></tr>"
@@ -558,20 +590,23 @@ def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]],
     return "\n".join(parts)
 
 
-def publish(paths: list[Path], out: Path) -> dict[str, list[Row]]:
-    """Regenerate ``out/tables``, ``out/plots`` and ``out/index.html`` from results files."""
+def publish(paths: list[Path], out: Path, seed_slice: str | None = None
+            ) -> dict[str, list[Row]]:
+    """Regenerate ``out/tables``, ``out/plots`` and ``out/index.html`` from results files
+    (``seed_slice`` A:B: every file restricted to those evaluation seeds)."""
     from splt_bench.tasks.registry import get_spec
 
-    tables = build_rows(collect([Path(p) for p in paths]))
+    tables = build_rows(collect([Path(p) for p in paths]), seed_slice)
     images = {}
     for task, rows in tables.items():
         spec_id, _, recipe = task.partition(".")
         # a registered id (and a checked recipe name): never a path from file contents
         name = get_spec(spec_id).id + (f".{recipe}" if _RECIPE.match(recipe) else "")
-        atomic_write_bytes(out / "tables" / f"{name}.md", markdown(name, rows).encode())
+        atomic_write_bytes(out / "tables" / f"{name}.md",
+                           markdown(name, rows, seed_slice).encode())
         atomic_write_bytes(out / "tables" / f"{name}.csv", csv_text(name, rows).encode())
         images[name] = plots(name, rows)
         for file, data in images[name].items():
             atomic_write_bytes(out / "plots" / file, data)
-    atomic_write_bytes(out / "index.html", html_page(tables, images, out).encode())
+    atomic_write_bytes(out / "index.html", html_page(tables, images, out, seed_slice).encode())
     return tables
