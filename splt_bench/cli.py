@@ -59,16 +59,6 @@ def _positive(name: str, value: int | float | None, low: float = 1) -> None:
         raise SpltBenchError(f"{name} = {value} should be at least {low:g}")
 
 
-def _kv_options(text: str | None, agent: bool = True) -> dict:
-    """An option's ``k=v[:k=v]`` fields (empty for none); an agent's numeric ones range-checked."""
-    from splt_bench.agents.loader import check_ranges, parse_params
-
-    fields = parse_params(text.split(":"), text) if text else {}
-    if agent:
-        check_ranges(fields, text or "")
-    return fields
-
-
 @app.command()
 @_errors
 def tasks() -> None:
@@ -538,6 +528,7 @@ def train(
                         "(e.g. failure_weight=30 for SPLT)")] = None,
 ) -> None:
     """Train a model on a dataset; an interrupted run resumes from its last checkpoint."""
+    from splt_bench.agents.loader import parse_options
     from splt_bench.models.recipes import fit
 
     _positive("--updates", updates)
@@ -550,8 +541,8 @@ def train(
     if eval_every is not None:
         from splt_bench.harness.curves import LearningCurve
 
-        curve = LearningCurve(out_dir, model, eval_episodes, eval_task, _kv_options(eval_agent))
-    fields = _kv_options(model_options, agent=False)
+        curve = LearningCurve(out_dir, model, eval_episodes, eval_task, parse_options(eval_agent))
+    fields = parse_options(model_options, agent=False)
     meta = fit(model, dataset, seed, out_dir, recipe, updates, bf16, threads, progress,
                curve, eval_every or 0, fields, dropout_masks, checkpoint_every, keep_every or 0)
     logs = meta["final_logs"]
@@ -587,6 +578,7 @@ def curve(
 ) -> None:
     """Score a trained run's weight snapshots (train --keep-every) and its final weights on
     the task's tuning seeds: a learning curve made after training; resumes."""
+    from splt_bench.agents.loader import parse_options
     from splt_bench.harness.curves import curve_of_run
 
     _positive("--episodes", episodes)
@@ -596,7 +588,7 @@ def curve(
         import torch
 
         torch.set_num_threads(threads)
-    options = _kv_options(agent)
+    options = parse_options(agent)
     walls: list[float] = []
     for i, n, point in curve_of_run(run, episodes, out_dir, options, task, batch_size):
         if point is None:

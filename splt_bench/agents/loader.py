@@ -105,6 +105,15 @@ def check_ranges(params: dict[str, Any], where: str) -> None:
                                      f"[{low:g}, {high:g}]")
 
 
+def parse_options(text: str | None, agent: bool = True) -> dict[str, Any]:
+    """An option's ``k=v[:k=v]`` fields (empty for none or ''); with ``agent``, the known
+    numeric agent options are range-checked (:func:`check_ranges`)."""
+    fields = parse_params(text.split(":"), text) if text else {}
+    if agent:
+        check_ranges(fields, text or "")
+    return fields
+
+
 def _check_params(fn: Any, params: dict[str, Any], where: str) -> None:
     signature = inspect.signature(fn)
     if any(p.kind is p.VAR_KEYWORD for p in signature.parameters.values()):

@@ -36,7 +36,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from splt_bench.agents.loader import check_ranges, parse_params
+from splt_bench.agents.loader import parse_options
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json
@@ -101,7 +101,7 @@ def _int(path: Path, where: str, value: Any, low: int, high: int) -> int:
 def _options(path: Path, where: str, text: str) -> str:
     if text:
         try:
-            check_ranges(parse_params(text.split(":"), text), text)
+            parse_options(text)
         except SpltBenchError as e:
             raise _fail(path, where, str(e)) from None
     return text

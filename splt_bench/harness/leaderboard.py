@@ -367,10 +367,8 @@ def _seed_ranges(seeds: list[int]) -> str:
     return ",".join(parts)
 
 
-def same_seeds_note(seed_slice: str | None) -> str:
-    """The sentence a table made with ``--eval-seeds A:B`` carries ('' for whole files)."""
-    if seed_slice is None:
-        return ""
+def same_seeds_note(seed_slice: str) -> str:
+    """The sentence a table made with ``--eval-seeds A:B`` carries."""
     return (f"Every row is restricted to evaluation seeds {seed_slice} (--eval-seeds "
             f"{seed_slice}): the same episodes for every row, whatever its files hold beyond "
             "them. Row ids are those of the whole-files table.")
@@ -535,7 +533,8 @@ def html_page(tables: dict[str, list[Row]], images: dict[str, dict[str, bytes]],
              "are the mean over evaluation episodes (with several training seeds: mean ± std "
              "across seeds); hover a cell for its 95 % interval. <span class='paper'>paper "
              "X</span> is the SPLT paper's number for the same method."
-             + (f" {esc(same_seeds_note(seed_slice))}" if seed_slice else "") + "</p>",
+             + (f" {esc(same_seeds_note(seed_slice))}" if seed_slice is not None else "")
+             + "</p>",
              "<h2>Metrics</h2><table id='definitions'><tr><th>metric</th><th>definition</th>"
              "</tr>"]
     parts += [f"<tr><td>{esc(h)}</td><td style='text-align:left'>{esc(DEFINITIONS[k])}</td></tr>"
