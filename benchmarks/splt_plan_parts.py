@@ -127,12 +127,13 @@ def main() -> None:
             finally:
                 gpt.KVCache.attend = SHIPPED_ATTEND
 
+        reference = shipped()[2]                          # (n, n_world, n_policy) returns
         row = {"ms": round(median_ms(shipped, args.rounds), 2),
                "shares_pct": shares(shipped, 10)}
         row["bmm_attention_ms"] = round(median_ms(bmm, args.rounds), 2)
         row["bmm_attention_speedup"] = round(row["ms"] / row["bmm_attention_ms"], 2)
         row["bmm_attention_max_abs_return_diff"] = float(
-            (bmm()[2] - shipped()[2]).abs().max())
+            (bmm()[2] - reference).abs().max())
         if compiled is not None:
             started = time.perf_counter()
             returns = plan(compiled, obs, act, horizon)[2]
@@ -140,7 +141,7 @@ def main() -> None:
             row["compiled_ms"] = round(median_ms(
                 lambda obs=obs, act=act: plan(compiled, obs, act, horizon), args.rounds), 2)
             row["compiled_speedup"] = round(row["ms"] / row["compiled_ms"], 2)
-            row["compiled_max_abs_return_diff"] = float((returns - shipped()[2]).abs().max())
+            row["compiled_max_abs_return_diff"] = float((returns - reference).abs().max())
         figures["batches"][str(n)] = row
         print(n, row, flush=True)
     text = json.dumps(figures, indent=2, sort_keys=True)
