@@ -1,7 +1,7 @@
 import pytest
 import torch
 
-from splt_bench.agents.tt_beam import BeamConfig, beam_plan, filter_logits
+from splt_bench.agents.tt_beam import BeamConfig, _Decoder, beam_plan, filter_logits
 from splt_bench.models.gpt import OWN_CHUNK, PrefixKVCache, attention
 from splt_bench.models.tt import TT, TTConfig
 
@@ -77,6 +77,43 @@ def test_shared_prefix_cache_gives_the_plain_cache_results(rng):
                       shared_prefix=False)
     assert torch.equal(shared[0], plain[0])
     assert torch.allclose(shared[1], plain[1], atol=1e-5)
+
+
+def test_distinct_sequences_sharing_rows_keep_the_plans_bit_for_bit(rng):
+    """Equal sequences share a cache row (the default): the plans, the kept values and the
+    random stream equal those of a row per sequence, bit for bit, with either cache and at
+    prefix lengths where rows' places matter to the kernels and where they do not; and the
+    model runs fewer rows."""
+    torch.manual_seed(0)
+    model = TT(TTConfig(n_layer=2, n_head=4, n_embd=64, n_bins=20, dropout=0.0)).eval()
+    model.discretiser.fit(rng.normal(size=(500, 7)))
+    with torch.no_grad():
+        model.heads.mul_(40.0)                         # peaked: samples repeat, as trained
+    run = _Decoder._run
+    rows = []
+
+    def counted(self, tokens):
+        rows.append(tokens.shape[0])
+        return run(self, tokens)
+
+    cfg = BeamConfig(beam_width=32, n_expand=2, horizon=3)
+    ran = {True: 0, False: 0}
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(_Decoder, "_run", counted)
+        for steps in (0, 1, 2):                        # prefixes of 4, 11 and 18 tokens
+            length = 7 * steps + 4
+            context = torch.randint(0, 20, (3, length)) + (torch.arange(length) % 7) * 20
+            for shared in (True, False):
+                out = {}
+                for distinct in (True, False):
+                    gen = torch.Generator().manual_seed(steps)
+                    rows.clear()
+                    plan = beam_plan(model, context, 3, cfg, gen, shared, distinct)
+                    out[distinct] = (*plan, gen.get_state())
+                    ran[distinct] += sum(rows)
+                for a, b in zip(out[True], out[False], strict=True):
+                    assert torch.equal(a, b)
+    assert ran[True] < 0.8 * ran[False]
 
 
 def test_prefix_cache_attends_as_full_attention_through_growth_and_selections():

@@ -8,7 +8,7 @@ expectations scored as ``sum gamma^k r_k + gamma^(t+1) V_t``, the best ``beam_wi
 sequences are kept, and the next observation is decoded greedily (``k_obs = 1``). The first
 action of the best sequence is executed. Defaults are TT's (beam 128, n_expand 2, cdf_act 0.6)
 with the SPLT paper's horizon 5; ``aggressive=true`` is the paper's TT(a): no cdf filter,
-k_act 20. Decoding reuses a KV cache whose rows follow the beam.
+k_act 20. Decoding reuses a KV cache whose rows follow the beam; equal sequences share a row.
 
 Value tokens of the context: the reference masks value tokens in attention and fills them with a
 placeholder; our TT attends to them, so a placeholder at the top bin (``value_context=top``,
@@ -20,6 +20,7 @@ itself predicted for that transition when it was planned.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -45,6 +46,45 @@ class BeamConfig:
 
 
 AGGRESSIVE = dict(cdf_act=None, k_act=20)
+# distinct sequences are run in whole blocks of this many rows per group, as a beam's own
+# 128 and 256 are: torch and BLAS compute a row the same way in any such batch, but not in
+# batches of 1-3 rows, and small products take another kernel (measured on AVX2; a test
+# checks the plans)
+ROW_BLOCK = 16
+
+
+@functools.cache
+def rows_position_free(length: int, width: int, n_head: int, head_dim: int) -> bool:
+    """Whether :meth:`PrefixKVCache.attend` gives a beam row the same bits wherever the row
+    sits among ``width`` rows per group and however many rows (whole :data:`ROW_BLOCK` s) the
+    group has, after a prefix of ``length`` tokens: a probe on random inputs, rows drawn with
+    repeats into groups of each such height. Not always so:
+    on AVX2, MKL's kernel for a short prefix (5-11 tokens) rounds rows 0-3 (mod 4) of a
+    product differently, so equal sequences in the plain beam can differ in their last bits,
+    and sharing their row would change the plans."""
+    gen = torch.Generator().manual_seed(0)
+    groups = 2
+
+    def qkv(x: torch.Tensor) -> list[torch.Tensor]:               # as SelfAttention makes them
+        return list(x.permute(2, 0, 3, 1, 4).unbind(0))            # (rows, H, tokens, D) x 3
+
+    prefix = qkv(torch.randn(groups, length, 3, n_head, head_dim, generator=gen))
+    step = torch.randn(groups * width, 1, 3, n_head, head_dim, generator=gen)
+
+    def attend(order: torch.Tensor) -> torch.Tensor:            # rows per group in this order
+        cache = PrefixKVCache(1, length + 1)
+        cache.attend(0, *prefix, causal=True)
+        cache.select(torch.arange(groups).repeat_interleave(len(order) // groups))
+        return cache.attend(0, *qkv(step[order]), causal=True)
+
+    whole = attend(torch.arange(groups * width))
+    tallest = -(-width // ROW_BLOCK) * ROW_BLOCK
+    for height in [*range(ROW_BLOCK, tallest, 2 * ROW_BLOCK), tallest]:
+        order = torch.cat([g * width + torch.randint(width, (height,), generator=gen)
+                           for g in range(groups)])            # repeats in other places
+        if not torch.equal(attend(order), whole[order]):
+            return False
+    return True
 
 
 def filter_logits(logits: torch.Tensor, cdf: float | None = None, k: int | None = None
@@ -65,53 +105,99 @@ def filter_logits(logits: torch.Tensor, cdf: float | None = None, k: int | None 
 
 
 class _Decoder:
-    """Token-by-token sampling with a KV cache over a batch of sequences."""
+    """Token-by-token sampling with a KV cache over a batch of sequences, in groups (the
+    episodes; the context is each group's first tokens).
 
-    def __init__(self, model: TT, generator: torch.Generator, shared_prefix: bool = True
-                 ) -> None:
-        self.model, self.gen = model, generator
+    Sequences whose tokens are all equal so far share one cache row, so the model runs once
+    per distinct sequence: a trained beam holds few (the filtered action samples repeat, and
+    the observation is decoded greedily); on the toy task 28 % of the rows remain, padding
+    included. ``inv`` (B,) is each sequence's cache row; the cache's rows are group-major with
+    the same count per group (:class:`PrefixKVCache`'s layout), in whole :data:`ROW_BLOCK` s,
+    padded with repeats of a group's first row. Sampling draws one token per sequence from its
+    row's probabilities, so the random stream and the plans are those of a row per sequence
+    (``distinct=False``): the same bits, where :func:`rows_position_free` holds (checked by
+    the tests and ``benchmarks/tt_beam_distinct.py``).
+    """
+
+    def __init__(self, model: TT, generator: torch.Generator, shared_prefix: bool = True,
+                 distinct: bool = True) -> None:
+        self.model, self.gen, self.distinct = model, generator, distinct
         cache = PrefixKVCache if shared_prefix else KVCache
         self.cache = cache(model.gpt.cfg.n_layer, model.gpt.cfg.block_size)
         self.length = 0
-        self.next_logits: torch.Tensor | None = None
+        self.vocab = model.cfg.transition_dim * model.cfg.n_bins
+        self.next_logits = torch.zeros(0)          # (U, n_bins): per cache row
+        self.inv = torch.zeros(0, dtype=torch.long)  # (B,): each sequence's cache row
+        self.per_group = 1                         # cache rows per group
 
-    def feed(self, tokens: torch.Tensor) -> None:                     # (B, T)
+    def start(self, context: torch.Tensor) -> None:                   # (N, L) token ids
+        self._run(context)
+        self.inv = torch.arange(context.shape[0])
+
+    def _run(self, tokens: torch.Tensor) -> None:                     # (U, T) one per row
         logits = self.model.logits(tokens, self.length, self.cache)
         self.length += tokens.shape[1]
         self.next_logits = logits[:, -1]
 
     def select(self, rows: torch.Tensor) -> None:
-        self.cache.select(rows)
-        self.next_logits = self.next_logits[rows]
+        """Keep (and repeat) sequences: sequence b is now sequence ``rows[b]``."""
+        self.inv = self.inv[rows]
+
+    def _append(self, tokens: torch.Tensor) -> None:                  # (B,) token ids
+        if not self.distinct:                    # a cache row per sequence
+            self.cache.select(self.inv)
+            self._run(tokens[:, None])
+            self.inv = torch.arange(len(tokens))
+            return
+        n = self.next_logits.shape[0] // self.per_group                 # groups
+        keys, inverse = torch.unique(self.inv * self.vocab + tokens, return_inverse=True)
+        parent = keys // self.vocab                                     # sorted: group-major
+        group = parent // self.per_group
+        counts = torch.bincount(group, minlength=n)
+        width = -(-int(counts.max()) // ROW_BLOCK) * ROW_BLOCK        # whole blocks
+        first = counts.cumsum(0) - counts                               # group's first key
+        slot = group * width + torch.arange(len(keys)) - first[group]   # padded position
+        source = first.repeat_interleave(width)                         # pad: group's first
+        source[slot] = torch.arange(len(keys))
+        self.cache.select(parent[source])
+        self._run((keys % self.vocab)[source, None])
+        self.inv, self.per_group = slot[inverse], width
 
     def sample(self, dim: int, cdf: float | None = None, k: int | None = None,
                greedy: bool = False) -> tuple[torch.Tensor, torch.Tensor]:
-        """Sample the next token (dimension ``dim``); returns (bins (B,), probs (B, n_bins))."""
-        logits = filter_logits(self.next_logits.float(), cdf, k)
-        probs = logits.softmax(-1)
+        """Sample the next token (dimension ``dim``) of every sequence; returns
+        (bins (B,), probs (B, n_bins))."""
+        logits = filter_logits(self.next_logits.float(), cdf, k)         # (U, n_bins)
+        probs = logits.softmax(-1)[self.inv]                              # (B, n_bins)
         bins = probs.argmax(-1) if greedy else torch.multinomial(probs, 1, generator=self.gen)[
             :, 0]
-        self.feed((bins + dim * self.model.cfg.n_bins)[:, None])
+        self._append(bins + dim * self.model.cfg.n_bins)
         return bins, probs
 
 
 @torch.inference_mode()
 def beam_plan(model: TT, context: torch.Tensor, horizon: int, cfg: BeamConfig,
-              generator: torch.Generator, shared_prefix: bool = True
+              generator: torch.Generator, shared_prefix: bool = True, distinct: bool = True
               ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Context token ids (N, L) -> first action bins (N, act_dim), the kept beams' values
     (N, width), best first, and the best beam's predicted value of its first transition (N,).
 
     ``shared_prefix`` keeps the context's keys once per episode (:class:`PrefixKVCache`);
     False copies them into every beam row (the plain cache; same results, slower).
+    ``distinct`` runs the model once per distinct sequence (:class:`_Decoder`); False once
+    per beam row (same results, slower).
     """
     mc = model.cfg
     n = context.shape[0]
     obs_dims = range(mc.obs_dim)
     act_dims = range(mc.obs_dim, mc.obs_dim + mc.act_dim)
     r_dim, v_dim = mc.obs_dim + mc.act_dim, mc.obs_dim + mc.act_dim + 1
-    dec = _Decoder(model, generator, shared_prefix)
-    dec.feed(context)
+    if distinct and shared_prefix:      # rows may share only where their place does not matter
+        gc = model.gpt.cfg
+        distinct = all(rows_position_free(context.shape[1], w, gc.n_head, gc.n_embd // gc.n_head)
+                       for w in {cfg.beam_width * cfg.n_expand, cfg.beam_width})
+    dec = _Decoder(model, generator, shared_prefix, distinct)
+    dec.start(context)
     width = 1
     rewards = torch.zeros(n, horizon + 1)
     first = torch.zeros(n, mc.act_dim, dtype=torch.long)
