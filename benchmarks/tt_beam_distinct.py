@@ -6,7 +6,8 @@ decisions: the plans must be identical, bit for bit, and so must the random stre
         leaderboard/checkpoints/brake-or-go-v1/tt-toy-s0 --episodes 100 \\
         --json benchmarks/tt-beam-distinct-toy.json
 
-Scores the checkpoint in this process (one torch thread, as a scoring worker) on the first
+Scores the checkpoint in this process (one torch thread and the command line's malloc settings,
+:func:`splt_bench.core.memory.keep_freed_memory`, as a scoring worker) on the first
 ``--episodes`` evaluation seeds; at every decision ``beam_plan`` runs both ways from the same
 generator state (the shipped way first, whose plan is the one executed), timed apart, and the
 two plans (first actions, kept values, first-step values) and generator states are compared
@@ -23,6 +24,7 @@ import torch
 
 from splt_bench.agents import tt_beam
 from splt_bench.core.io import atomic_write_json
+from splt_bench.core.memory import keep_freed_memory
 from splt_bench.harness.score import score
 
 
@@ -34,6 +36,7 @@ def main() -> None:
     ap.add_argument("--json")
     args = ap.parse_args()
     torch.set_num_threads(1)
+    kept = keep_freed_memory()                   # as in every scoring process
     shipped = tt_beam.beam_plan
     rows = {True: 0, False: 0}
     seconds = {True: 0.0, False: 0.0}
@@ -71,6 +74,7 @@ def main() -> None:
     wall = time.perf_counter() - started
     report = {"what": __doc__.split("\n")[0], "task": args.task, "agent": args.agent,
               "episodes": args.episodes, "torch": torch.__version__, "torch_threads": 1,
+              "malloc_kept": kept,
               "cpu_capability": torch.backends.cpu.get_cpu_capability(),
               "decisions": decisions, "identical_plans": identical,
               "distinct_s": round(seconds[True], 1), "row_per_sequence_s": round(seconds[False], 1),
