@@ -58,10 +58,10 @@ def rows_position_free(length: int, width: int, n_head: int, head_dim: int) -> b
     """Whether :meth:`PrefixKVCache.attend` gives a beam row the same bits wherever the row
     sits among ``width`` rows per group and however many rows (whole :data:`ROW_BLOCK` s) the
     group has, after a prefix of ``length`` tokens: a probe on random inputs, rows drawn with
-    repeats into groups of each such height. Not always so:
-    on AVX2, MKL's kernel for a short prefix (5-11 tokens) rounds rows 0-3 (mod 4) of a
-    product differently, so equal sequences in the plain beam can differ in their last bits,
-    and sharing their row would change the plans."""
+    repeats into groups of each such height. Not always so: on AVX2, MKL's kernel for a short
+    prefix (5-11 tokens) rounds rows 0-3 (mod 4) of a product differently, so equal sequences
+    in the plain beam can differ in their last bits, and sharing their row would change the
+    plans."""
     gen = torch.Generator().manual_seed(0)
     groups = 2
 
