@@ -53,6 +53,11 @@ AGGRESSIVE = dict(cdf_act=None, k_act=20)
 ROW_BLOCK = 16
 
 
+def _in_blocks(rows: int) -> int:
+    """``rows`` rounded up to whole :data:`ROW_BLOCK` s."""
+    return -(-rows // ROW_BLOCK) * ROW_BLOCK
+
+
 @functools.cache
 def rows_position_free(length: int, width: int, n_head: int, head_dim: int) -> bool:
     """Whether :meth:`PrefixKVCache.attend` gives a beam row the same bits wherever the row
@@ -78,7 +83,7 @@ def rows_position_free(length: int, width: int, n_head: int, head_dim: int) -> b
         return cache.attend(0, *qkv(step[order]), causal=True)
 
     whole = attend(torch.arange(groups * width))
-    tallest = -(-width // ROW_BLOCK) * ROW_BLOCK
+    tallest = _in_blocks(width)
     for height in [*range(ROW_BLOCK, tallest, 2 * ROW_BLOCK), tallest]:
         order = torch.cat([g * width + torch.randint(width, (height,), generator=gen)
                            for g in range(groups)])            # repeats in other places
@@ -154,7 +159,7 @@ class _Decoder:
         parent = keys // self.vocab                                     # sorted: group-major
         group = parent // self.per_group
         counts = torch.bincount(group, minlength=n)
-        width = -(-int(counts.max()) // ROW_BLOCK) * ROW_BLOCK        # whole blocks
+        width = _in_blocks(int(counts.max()))
         first = counts.cumsum(0) - counts                               # group's first key
         slot = group * width + torch.arange(len(keys)) - first[group]   # padded position
         source = first.repeat_interleave(width)                         # pad: group's first
