@@ -627,8 +627,9 @@ def sweep(
         table.add_row(t["dataset_id"], t["kind"], *("-" if v is None else f"{v:.3g}" for v in (
             t["train_updates_per_s"], t["score_episodes_per_min"])))
     out.print(table)
-    out.print(f"{len(report['cells'])} cells in {report['wall_s']:.0f} s; sweep.json, results/ "
-              f"and the tables in {out_dir}", highlight=False)
+    out.print(f"{len(report['cells'])} cells in {report['wall_s']:.0f} s ({report['busy_pct']} % "
+              f"of the workers' time in cells); sweep.json, results/ and the tables in {out_dir}",
+              highlight=False)
 
 
 @app.command("sweep-dial")
@@ -892,7 +893,13 @@ def bench_isolation(
 
 
 def _report(figures: dict, json_file: Path | None) -> None:
+    """Print a benchmark's figures; ``--json`` also writes them (atomically), with the machine
+    they were measured on."""
+    from splt_bench.core.io import atomic_write_bytes
+    from splt_bench.core.versions import machine_facts
+
     for key, value in figures.items():
         out.print(f"{key:>28}: {value}", highlight=False)
     if json_file is not None:
-        json_file.write_text(json.dumps(figures, indent=2) + "\n")
+        figures = {**figures, "machine": figures.get("machine") or machine_facts()}
+        atomic_write_bytes(json_file, (json.dumps(figures, indent=2) + "\n").encode())

@@ -44,6 +44,37 @@ def test_ordered_map_keeps_order_locally():
     assert [e.address for e in got] == [f"host{i}" for i in range(7)]
 
 
+def _item(folder: str, name: str, wait_for: int) -> object:
+    """A work item: marks ``name`` done; or (``wait_for`` > 0) waits up to 60 s for that many
+    other items' marks and returns how many it saw."""
+    import time
+
+    marks = Path(folder)
+    if not wait_for:
+        (marks / name).write_text(name)
+        return name
+    deadline = time.monotonic() + 60
+    while len(list(marks.iterdir())) < wait_for and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return len(list(marks.iterdir()))
+
+
+@pytest.mark.parametrize("executor", [LOCAL, RAY], ids=["local", "ray"])
+def test_a_long_item_does_not_hold_up_the_other_workers(tmp_path, request, executor):
+    """With two workers, the second runs the three items after a long first one while that one
+    still runs (it waits for their marks); results still come back in submission order."""
+    if executor == RAY:
+        import sys
+
+        from ray import cloudpickle
+
+        request.getfixturevalue("ray_instance")
+        # Ray's workers cannot import this test module: send its functions by value
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    items = [(str(tmp_path), "long", 3)] + [(str(tmp_path), n, 0) for n in "abc"]
+    assert list(ordered_map(executor, _item, items, 2)) == [3, "a", "b", "c"]
+
+
 def _shards(path):
     manifest = json.loads((path / "manifest.json").read_text())
     return manifest, [s["sha256"] for s in manifest["shards"]]

@@ -34,6 +34,10 @@ updates = 10
     results = json.loads(files[1].read_text())
     assert results["training_seed"] == 1 and len(results["episodes"]) == 3
     assert (out / "tables").is_dir() and (out / "sweep.json").is_file()
+    machine = json.loads((out / "sweep.json").read_text())["machine"]
+    assert machine["logical_cpus"] >= 1 and machine["cpu"] and machine["torch_cpu_capability"]
+    assert 0 < first["busy_pct"] <= 100
+    assert all(c["started_at"] <= c["finished_at"] and c["cell_wall_s"] > 0 for c in first["cells"])
     (t,) = first["throughput"]
     assert t["kind"] == "bc" and t["train_updates_per_s"] > 0 and t["score_episodes_per_min"] > 0
 

@@ -203,3 +203,4 @@ def test_bench_replays_the_same_scenario_raw(tmp_path):
     figures = json.loads(out.read_text())
     assert figures["env_steps"] == figures["raw_steps"] > 100
     assert {"env_steps_per_s", "raw_steps_per_s", "ratio", "raw_bare_steps_per_s"} <= set(figures)
+    assert figures["machine"]["logical_cpus"] >= 1       # which machine the figures are from

@@ -4,7 +4,10 @@ tasks on a local Ray instance, or on the cluster at ADDRESS).
 A work item is a module-level function applied to picklable arguments; it must depend on nothing
 but them (seeds travel in the arguments), so the output never depends on the executor.
 :func:`ordered_map` keeps at most ``in_flight`` items running and yields their results in
-submission order, so a consumer writes its files in the same order everywhere.
+submission order, so a consumer writes its files in the same order everywhere. A worker that
+finishes takes the next item at once, even while an earlier item still runs (up to
+``LOOKAHEAD`` items per worker are started or finished ahead of the one yielded next), so one
+long item (a TT cell of a sweep) does not leave the other workers idle.
 
 Ray moves arguments and results between its processes with its own serialisation (pickle);
 that is the cluster's internal transport between processes the user started, not a file the
@@ -21,6 +24,8 @@ from typing import Any
 
 from splt_bench.core.errors import OptionsError, SpltBenchError
 
+LOOKAHEAD = 4          # items per worker started or finished ahead of the next one yielded
+_END = object()
 RAY_HINT = "pip install 'splt-bench[ray]' (Ray Core, pinned)"
 
 
@@ -69,17 +74,18 @@ def ordered_map(executor: Executor, fn: Callable[..., Any], items: Iterable[tupl
 
 
 def _pool_map(fn, items, in_flight: int) -> Iterator[Any]:
+    # the pool runs ``in_flight`` items at once and gives a free worker the next queued one
     with mp.get_context("spawn").Pool(in_flight) as pool:
-        yield from _window((pool.apply_async(fn, item) for item in items), in_flight,
-                           lambda job: job.get())
+        yield from _window((pool.apply_async(fn, item) for item in items),
+                           LOOKAHEAD * in_flight, lambda job: job.get())
 
 
-def _window(jobs: Iterator[Any], in_flight: int, get: Callable[[Any], Any]) -> Iterator[Any]:
-    """Keep ``in_flight`` jobs submitted; yield each result in submission order."""
+def _window(jobs: Iterator[Any], ahead: int, get: Callable[[Any], Any]) -> Iterator[Any]:
+    """Keep ``ahead`` jobs submitted; yield each result in submission order."""
     pending: deque = deque()
     for job in jobs:
         pending.append(job)
-        if len(pending) >= in_flight:
+        if len(pending) >= ahead:
             yield get(pending.popleft())
     while pending:
         yield get(pending.popleft())
@@ -109,10 +115,31 @@ def connect(executor: Executor):
 
 
 def _ray_map(executor: Executor, fn, items, in_flight: int) -> Iterator[Any]:
+    """Ray runs whatever is submitted, so this loop keeps ``in_flight`` tasks running itself:
+    it submits the next item whenever a task finishes, in any order, and yields in order."""
     ray = connect(executor)
     remote = ray.remote(num_cpus=1, max_retries=0)(fn)
-    yield from _window((remote.remote(*item) for item in items), in_flight,
-                       lambda ref: _ray_get(ray, ref))
+    queue = iter(items)
+    pending: deque = deque()            # submitted, in submission order, not yet yielded
+    running: list = []                  # submitted and not known to be finished
+    try:
+        while True:
+            while len(running) < in_flight and len(pending) < LOOKAHEAD * in_flight:
+                item = next(queue, _END)
+                if item is _END:
+                    break
+                ref = remote.remote(*item)
+                pending.append(ref)
+                running.append(ref)
+            if not pending:
+                return
+            if pending[0] in running:
+                _, running = ray.wait(running, num_returns=1)
+                continue
+            yield _ray_get(ray, pending.popleft())
+    finally:                            # an error or an abandoned map stops the tasks left
+        for ref in pending:
+            ray.cancel(ref)
 
 
 def _ray_get(ray, ref):

@@ -20,3 +20,42 @@ def library_versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             versions[name] = "not installed"
     return versions
+
+
+#: CPU features that move training and planning speed (and, for some kernels, the last bits)
+SPEED_FLAGS = ("avx2", "avx512f", "avx512_bf16", "avx512_fp16", "amx_tile")
+
+
+def machine_facts() -> dict[str, object]:
+    """The machine a timing was taken on: CPU model, cores, the vector features that matter
+    and torch's kernel level, so that benchmark files from different machines can be told
+    apart (a figure is only comparable with one taken on the same kind of machine)."""
+    import os
+    import time
+
+    facts: dict[str, object] = {"platform": platform.platform(), "cpu": platform.processor()
+                                or platform.machine(), "logical_cpus": os.cpu_count()}
+    if hasattr(os, "sched_getaffinity"):
+        facts["usable_cpus"] = len(os.sched_getaffinity(0))
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as f:
+            info = f.read(200_000)
+    except OSError:
+        info = ""
+    fields = dict(line.split(":", 1) for line in info.splitlines()[:60] if ":" in line)
+    fields = {k.strip(): v.strip() for k, v in fields.items()}
+    if fields.get("model name"):
+        facts["cpu"] = fields["model name"]
+    if fields.get("cpu family"):
+        facts["cpu_family_model"] = f"{fields['cpu family']}/{fields.get('model', '?')}"
+    flags = set(fields.get("flags", "").split())
+    if flags:
+        facts["cpu_flags"] = [f for f in SPEED_FLAGS if f in flags]
+    try:
+        import torch
+
+        facts["torch_cpu_capability"] = torch.backends.cpu.get_cpu_capability()
+    except ImportError:
+        pass
+    facts["recorded_utc"] = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+    return facts

@@ -22,7 +22,8 @@ not scored again, so an interrupted sweep resumes where it stopped. Cells run ``
 once, as local processes or Ray tasks (:mod:`splt_bench.core.executor`); every file is written by
 the cell's own functions, atomically, and nothing depends on where a cell ran. At the end
 ``OUT/sweep.json`` holds each cell's training updates/s and scoring episodes/min (figures of
-this run: a resumed cell reports only the work it did), and the leaderboard tables of the
+this run: a resumed cell reports only the work it did), its wall time and clock times, the
+share of the workers' time spent in cells, and the machine, and the leaderboard tables of the
 sweep's results files are written to ``OUT`` (as ``splt-bench leaderboard`` writes them).
 """
 
@@ -40,6 +41,7 @@ from splt_bench.agents.loader import parse_options
 from splt_bench.core.errors import SpltBenchError
 from splt_bench.core.executor import LOCAL, Executor, ordered_map
 from splt_bench.core.io import atomic_write_json
+from splt_bench.core.versions import machine_facts
 from splt_bench.harness.score import score
 from splt_bench.harness.sweep import _done, _slug
 from splt_bench.models import registry
@@ -190,7 +192,7 @@ def run_cell(cell: Cell, out: str) -> dict[str, Any]:
 
     out_path = Path(out)
     ckpt = cell.checkpoint(out_path)
-    started = time.perf_counter()
+    started, started_at = time.perf_counter(), time.time()
     meta = fit(cell.kind, Path(cell.dataset), cell.seed, ckpt, cell.recipe, cell.updates,
                None, cell.threads, progress=False)
     trained = not meta.get("already_trained")
@@ -221,6 +223,8 @@ def run_cell(cell: Cell, out: str) -> dict[str, Any]:
                          episodes_per_min=round(60.0 * len(results["episodes"])
                                                 / max(rate_wall, 1e-9), 3))
         report["scores"].append(entry)
+    report.update(cell_wall_s=round(time.perf_counter() - started, 3),
+                  started_at=round(started_at, 3), finished_at=round(time.time(), 3))
     return report
 
 
@@ -240,8 +244,13 @@ def run_sweep(path: Path, out: Path, workers: int = 1, executor: Executor = LOCA
                                   workers):
             cells.append(report)
             bar.update(1)
+    wall = time.perf_counter() - started
     summary = {"sweep": str(Path(path).resolve()), "executor": str(executor),
-               "workers": workers, "wall_s": round(time.perf_counter() - started, 3),
+               "workers": workers, "wall_s": round(wall, 3),
+               # the share of the workers' time spent in cells (100 %: no worker ever idle)
+               "busy_pct": round(100.0 * sum(c["cell_wall_s"] for c in cells)
+                                 / max(min(workers, len(cells)) * wall, 1e-9), 1),
+               "machine": machine_facts(),
                "cells": cells, "throughput": throughput(cells)}
     atomic_write_json(out / "sweep.json", summary)
     publish([out / s["results"] for c in cells for s in c["scores"]], out)
