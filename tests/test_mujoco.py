@@ -195,13 +195,19 @@ def test_a_damaged_oracle_state_is_refused_in_one_line(tmp_path):
     assert "\n" not in str(e.value)
 
 
-# Shard 0's content sha256 by torch's CPU capability: MuJoCo data is the same bytes on one kind
-# of CPU, not across kinds (README, "Same bytes on which machines"). AVX512: the publishing
-# machines' (they computed bf16 natively), the published manifest's content; AVX2: a 2-core AMD
-# EPYC, measured 2026-12-17 (halfcheetah only: hopper-v2's data were published later).
+# Shard 0's content sha256 by the CPU's vendor and torch's CPU capability: MuJoCo data is the
+# same bytes on one kind of CPU, not across kinds (README, "Same bytes on which machines").
+# PUBLISHED: the published manifest's content, made on Intel AVX-512 machines. AMD: measured on
+# a 2-core AMD EPYC with AVX2 (2026-12-17; halfcheetah only, hopper-v2's data came later) and on
+# one with AVX-512 (Zen 5, 2026-12-24), whose halfcheetah shard is the AVX2 machine's.
+PUBLISHED = "the published manifest's content"
 SHARD0 = {"halfcheetah-v1/medium-v1": {
-    "AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"},
-    "hopper-v2/medium-v1": {}}
+    "GenuineIntel:AVX512": PUBLISHED,
+    "AuthenticAMD:AVX2": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23",
+    "AuthenticAMD:AVX512": "049e15fe0af985185f34a37e8636107c9201dddbb764972db7055ade83df5c23"},
+    "hopper-v2/medium-v1": {
+    "GenuineIntel:AVX512": PUBLISHED,
+    "AuthenticAMD:AVX512": "0ea1f8c58eebd696fd16a227045685b49f111fe5acd778e4b351b98ca288b854"}}
 
 
 @pytest.mark.parametrize("dataset", sorted(SHARD0))
@@ -211,11 +217,12 @@ def test_a_published_control_shard_regenerates(tmp_path, dataset):
     import torch
 
     from splt_bench.core.resources import datasets_dir
+    from splt_bench.core.versions import machine_facts
     from splt_bench.data.generate import GenerateConfig, _write_shard, generate_shard
 
-    capability = torch.backends.cpu.get_cpu_capability()
-    if capability not in ("AVX512", *SHARD0[dataset]):
-        pytest.skip(f"no recorded {dataset} shard for a {capability} CPU")
+    kind = f"{machine_facts().get('cpu_vendor')}:{torch.backends.cpu.get_cpu_capability()}"
+    if kind not in SHARD0[dataset]:
+        pytest.skip(f"no recorded {dataset} shard for a {kind} CPU")
 
     published = json.loads((datasets_dir() / dataset / "manifest.json").read_text())
     g = published["generator"]
@@ -223,7 +230,9 @@ def test_a_published_control_shard_regenerates(tmp_path, dataset):
     assert config.identity() == g          # same recipe, spec and oracle weights
     records, params = generate_shard(config, 0)
     shard = _write_shard(tmp_path, config, 0, records, params)
-    expected = SHARD0[dataset].get(capability, published["shards"][0]["content_sha256"])
+    expected = SHARD0[dataset][kind]
+    if expected == PUBLISHED:
+        expected = published["shards"][0]["content_sha256"]
     assert shard["content_sha256"] == expected
 
 

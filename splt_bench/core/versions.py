@@ -29,7 +29,9 @@ SPEED_FLAGS = ("avx2", "avx512f", "avx512_bf16", "avx512_fp16", "amx_tile")
 def machine_facts() -> dict[str, object]:
     """The machine a timing was taken on: CPU model, cores, the vector features that matter
     and torch's kernel level, so that benchmark files from different machines can be told
-    apart (a figure is only comparable with one taken on the same kind of machine)."""
+    apart (a figure is only comparable with one taken on the same kind of machine; some data's
+    bytes also follow the CPU's vendor and vector level, see README "Same bytes on which
+    machines")."""
     import os
     import time
 
@@ -46,6 +48,8 @@ def machine_facts() -> dict[str, object]:
     fields = {k.strip(): v.strip() for k, v in fields.items()}
     if fields.get("model name"):
         facts["cpu"] = fields["model name"]
+    if fields.get("vendor_id"):
+        facts["cpu_vendor"] = fields["vendor_id"]
     if fields.get("cpu family"):
         facts["cpu_family_model"] = f"{fields['cpu family']}/{fields.get('model', '?')}"
     flags = set(fields.get("flags", "").split())
