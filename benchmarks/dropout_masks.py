@@ -33,6 +33,7 @@ import torch
 
 from splt_bench.core.io import atomic_write_json
 from splt_bench.core.memory import keep_freed_memory
+from splt_bench.core.versions import machine_facts
 from splt_bench.data import load
 from splt_bench.models import checkpoint, registry
 from splt_bench.models.recipes import covering_window, model_config
@@ -139,19 +140,9 @@ def main() -> None:
               f" {hours} h)", flush=True)
     report = {"what": __doc__.split("\n")[0], "rounds": args.rounds, "threads": 1,
               "dataset": str(args.dataset), "rows": rows, "torch": torch.__version__,
-              "machine": platform.machine(), "cpu": _cpu_name()}
+              "machine": platform.machine(), "cpu": machine_facts()["cpu"]}
     if args.json:
         atomic_write_json(Path(args.json), report)
-
-
-def _cpu_name() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor()
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from splt_bench.core.io import atomic_write_json
+from splt_bench.core.versions import machine_facts
 
 ROOT = Path(__file__).resolve().parent.parent
 MANIFEST = ROOT / "datasets/nocrash-train-v2/autopilot-mix-v1/manifest.json"
@@ -107,13 +108,10 @@ def main() -> None:
                     help="cores to generate the first shard with (about 2 min each)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    cpuinfo = Path("/proc/cpuinfo").read_text().splitlines()
-    flags = next((line.split(":", 1)[1].split() for line in cpuinfo
-                  if line.startswith("flags")), [])
-    model = next((line.split(":", 1)[1].strip() for line in cpuinfo
-                  if line.startswith("model name")), "")
-    report: dict[str, object] = {"what": __doc__.strip().splitlines()[0], "cpu": model,
-                                 "avx512f": "avx512f" in flags, "numpy": np.__version__,
+    machine = machine_facts()
+    report: dict[str, object] = {"what": __doc__.strip().splitlines()[0], "cpu": machine["cpu"],
+                                 "avx512f": "avx512f" in machine.get("cpu_flags", []),
+                                 "numpy": np.__version__,
                                  "disable_avx512": NO_AVX512, "cores": {}}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)

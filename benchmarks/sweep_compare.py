@@ -27,18 +27,18 @@ def _cell_wall(cell: dict) -> float:
 def summary(folder: Path, label: str) -> dict:
     sweep = read_json(folder / "sweep.json", "sweep.json")
     cells = sweep["cells"]
+    cell_s = sum(map(_cell_wall, cells))
     busy = sweep.get("busy_pct")
     estimated = busy is None
     if estimated:
-        busy = round(100.0 * sum(map(_cell_wall, cells))
-                     / (min(sweep["workers"], len(cells)) * sweep["wall_s"]), 1)
+        busy = round(100.0 * cell_s / (min(sweep["workers"], len(cells)) * sweep["wall_s"]), 1)
     kinds: dict[str, list[float]] = {}
     for c in cells:
         kinds.setdefault(c["kind"], []).append(round(_cell_wall(c), 1))
     return {"label": label, "folder": str(folder), "workers": sweep["workers"],
             "wall_s": sweep["wall_s"], "wall_h": round(sweep["wall_s"] / 3600, 3),
             "busy_pct": busy, "busy_estimated": estimated,
-            "cell_s_sum": round(sum(map(_cell_wall, cells)), 1),
+            "cell_s_sum": round(cell_s, 1),
             "cell_s_by_kind": kinds, "throughput": sweep["throughput"],
             "machine": sweep.get("machine")}
 

@@ -901,5 +901,5 @@ def _report(figures: dict, json_file: Path | None) -> None:
     for key, value in figures.items():
         out.print(f"{key:>28}: {value}", highlight=False)
     if json_file is not None:
-        figures = {**figures, "machine": figures.get("machine") or machine_facts()}
+        figures = {**figures, "machine": machine_facts()}
         atomic_write_bytes(json_file, (json.dumps(figures, indent=2) + "\n").encode())

@@ -39,13 +39,16 @@ def machine_facts() -> dict[str, object]:
                                 or platform.machine(), "logical_cpus": os.cpu_count()}
     if hasattr(os, "sched_getaffinity"):
         facts["usable_cpus"] = len(os.sched_getaffinity(0))
+    fields: dict[str, str] = {}
     try:
         with open("/proc/cpuinfo", encoding="utf-8", errors="replace") as f:
-            info = f.read(200_000)
+            for line in f:
+                if not line.strip():          # the first processor's block is enough
+                    break
+                key, _, value = line.partition(":")
+                fields[key.strip()] = value.strip()
     except OSError:
-        info = ""
-    fields = dict(line.split(":", 1) for line in info.splitlines()[:60] if ":" in line)
-    fields = {k.strip(): v.strip() for k, v in fields.items()}
+        pass
     if fields.get("model name"):
         facts["cpu"] = fields["model name"]
     if fields.get("vendor_id"):
